@@ -1,0 +1,19 @@
+// How a layer adds its subcommands to the `htamp` executable.
+//
+// Each layer has one src/cli/cmd_<layer>.cpp defining `void register_<layer>_commands(CLI::App&, CommandContext&)`;
+// main.cpp calls every one. A subcommand's callback stores its exit code in the context:
+//   0 success, 1 a proven negative answer (no plan exists, IK has no solution, the goal failed in physics),
+//   2 bad input (main prints InputError's "file:line:col: message"), 3 time-out.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace htamp::cli {
+
+enum ExitCode : int { kOk = 0, kNegative = 1, kBadInput = 2, kTimeout = 3 };
+
+struct CommandContext {
+  int exit_code = kOk;
+};
+
+}  // namespace htamp::cli

@@ -1,0 +1,31 @@
+// htamp — the command-line entry point. Subcommands are registered by one function per layer.
+#include <iostream>
+
+#include "cli/command.h"
+#include "core/error.h"
+
+namespace htamp::cli {
+// One line per layer that has commands (definitions in cmd_<layer>.cpp).
+// (registrations are appended below by each layer)
+}  // namespace htamp::cli
+
+int main(int argc, char** argv) {
+  using namespace htamp::cli;
+  CLI::App app{"htamp: combined heuristic task and motion planning for the bimanual ABB YuMi"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "htamp 0.1");
+  CommandContext ctx;
+  // REGISTER-COMMANDS (each layer adds one call here)
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kOk : kBadInput;
+  } catch (const htamp::InputError& e) {
+    std::cerr << "htamp: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "htamp: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  return ctx.exit_code;
+}
