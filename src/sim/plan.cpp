@@ -1,0 +1,20 @@
+#include "sim/plan.h"
+
+namespace htamp::sim {
+
+const char* plan_arm_name(PlanArm arm) {
+  switch (arm) {
+    case PlanArm::Left: return "left";
+    case PlanArm::Right: return "right";
+    case PlanArm::Both: return "both";
+  }
+  return "?";
+}
+
+double HybridPlan::duration() const {
+  double total = 0.0;
+  for (const PlanStep& s : steps) total += s.end_time();
+  return total;
+}
+
+}  // namespace htamp::sim

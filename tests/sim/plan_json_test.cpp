@@ -1,0 +1,94 @@
+// The plan file format: a written plan reads back the same, and malformed or inconsistent files are refused
+// with the file, the place and what is wrong.
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "sim/plan_json.h"
+
+namespace htamp::sim {
+namespace {
+
+HybridPlan sample_plan() {
+  HybridPlan p;
+  p.problem = {"demo", "fnv1a64:0123456789abcdef"};
+  p.initial.arm[0] = {0, 1, 2, 3, 4, 5, 6};
+  p.initial.gripper[1] = 0.025;
+  PlanStep t;
+  t.kind = StepKind::Trajectory;
+  t.arm = PlanArm::Right;
+  t.action = "(move right q0 q1)";
+  t.action_index = 0;
+  t.times = {0.0, 0.5};
+  t.positions = {{0, 0, 0, 0, 0, 0, 0}, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}};
+  t.velocities = {{0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0}};
+  p.steps.push_back(t);
+  PlanStep g;
+  g.kind = StepKind::Gripper;
+  g.arm = PlanArm::Right;
+  g.command = GripperCommand::Close;
+  g.object = "a";
+  g.duration = 0.8;
+  p.steps.push_back(g);
+  PlanStep w;
+  w.kind = StepKind::Wait;
+  w.duration = 0.25;
+  p.steps.push_back(w);
+  return p;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_plan_json(text, "plan.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlanJson, RoundTrips) {
+  HybridPlan p = sample_plan();
+  HybridPlan q = parse_plan_json(plan_to_json(p), "mem");
+  EXPECT_EQ(q.problem.name, "demo");
+  EXPECT_EQ(q.problem.hash, p.problem.hash);
+  ASSERT_EQ(q.steps.size(), 3u);
+  EXPECT_EQ(q.steps[0].kind, StepKind::Trajectory);
+  EXPECT_EQ(q.steps[0].arm, PlanArm::Right);
+  EXPECT_EQ(q.steps[0].action, "(move right q0 q1)");
+  EXPECT_EQ(q.steps[0].positions, p.steps[0].positions);
+  EXPECT_EQ(q.steps[0].velocities, p.steps[0].velocities);
+  EXPECT_EQ(q.steps[1].command, GripperCommand::Close);
+  EXPECT_EQ(q.steps[1].object, "a");
+  EXPECT_DOUBLE_EQ(q.steps[1].duration, 0.8);
+  EXPECT_EQ(q.initial.arm[0], p.initial.arm[0]);
+  ASSERT_TRUE(q.initial.gripper[1]);
+  EXPECT_DOUBLE_EQ(*q.initial.gripper[1], 0.025);
+  EXPECT_NEAR(q.duration(), 0.5 + 0.8 + 0.25, 1e-12);
+}
+
+TEST(PlanJson, MalformedJsonNamesLineAndColumn) {
+  std::string e = error_of("{\n  \"format\": \"htamp-plan\",\n  \"version\": 1,,\n}");
+  EXPECT_NE(e.find("plan.json:3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("malformed JSON"), std::string::npos) << e;
+}
+
+TEST(PlanJson, WrongFieldsAreNamed) {
+  const std::string head = R"({"format": "htamp-plan", "version": 1, "problem": {"name": "x", "hash": "h"}, "steps": [)";
+  EXPECT_NE(error_of(head + R"({"type": "trajectory", "arm": "left", "times": [0, 0], "positions": [[0], [1]]}]})")
+                .find("steps[0].times[1]: times must be strictly increasing"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"type": "trajectory", "arm": "middle", "times": [0], "positions": [[0]]}]})")
+                .find("steps[0].arm"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"type": "jump"}]})").find("steps[0].type"), std::string::npos);
+  EXPECT_NE(error_of(head + R"({"type": "gripper", "arm": "left", "command": "squeeze"}]})").find("steps[0].command"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"({"type": "wait", "duration": 1, "speed": 2}]})").find("unknown field 'speed'"),
+            std::string::npos);
+  EXPECT_NE(error_of(R"({"format": "other", "version": 1})").find("format"), std::string::npos);
+  EXPECT_NE(error_of(R"({"format": "htamp-plan", "version": 1, "steps": []})").find("missing field 'problem'"),
+            std::string::npos);
+  EXPECT_NE(error_of("[1, 2]").find("must be a JSON object"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace htamp::sim
