@@ -1,0 +1,28 @@
+// Greedy best-first search on h, complete: FF's fall-back when enforced hill-climbing fails, and a
+// search mode of its own.
+//
+// Lazy evaluation (a node is evaluated when it is taken from the open list; its successors enter
+// with its h), a closed list of hashed bit-set states, and optionally a second open list with only
+// the successors reached by helpful actions, alternated with the first and boosted whenever h
+// improves. Ties are broken first-in first-out, so the search is deterministic. When the open lists
+// run empty, the task is proven unsolvable.
+#pragma once
+
+#include "task/deadline.h"
+#include "task/heuristic.h"
+#include "task/search.h"
+
+namespace htamp::task {
+
+struct BestFirstOptions {
+  bool use_helpful_actions = true;
+  int preferred_boost = 1000;
+  Deadline deadline;
+  TransitionValidator* validator = nullptr;  // optional, see search.h
+  long max_states = 30'000'000;              // memory guard: stop (Failed) beyond this many states
+};
+
+SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, const State& start,
+                                      const BestFirstOptions& options);
+
+}  // namespace htamp::task

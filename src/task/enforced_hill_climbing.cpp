@@ -1,0 +1,123 @@
+#include "task/enforced_hill_climbing.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "task/state_registry.h"
+#include "task/successor.h"
+
+namespace htamp::task {
+
+namespace {
+
+struct BfsNode {
+  int parent;
+  ActionId action;
+  State state;  // with the facts its evaluation learned
+  std::vector<ActionId> helpful;
+};
+
+}  // namespace
+
+SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options) {
+  auto t0 = std::chrono::steady_clock::now();
+  SearchResult result;
+  SearchStatistics& stats = result.statistics;
+  auto finish = [&](SearchStatus status) {
+    result.status = status;
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  };
+
+  SuccessorGenerator successors(task);
+  ForbiddenTransitions forbidden;
+  StateRegistry visited(task.num_facts());
+  std::vector<BfsNode> nodes;
+  std::vector<ActionId> applicable;
+
+  State current = start;
+  Evaluation current_eval = evaluate_and_learn(task, heuristic, current, stats);
+  if (current_eval.dead_end) return finish(SearchStatus::Unsolvable);
+
+  try {
+    while (!is_goal(task, current)) {
+      // Breadth-first search for a state with a smaller h than the current one.
+      visited.clear();
+      nodes.clear();
+      visited.insert(current);
+      nodes.push_back(BfsNode{-1, -1, current, current_eval.helpful_actions});
+      int found = -1;
+      State found_state;
+      Evaluation found_eval;
+      for (size_t head = 0; head < nodes.size() && found < 0; ++head) {
+        options.deadline.check();
+        State s = nodes[head].state;
+        ++stats.expanded;
+        if (options.helpful_actions_only) {
+          applicable = std::move(nodes[head].helpful);
+        } else {
+          successors.applicable_actions(s, applicable);
+        }
+        nodes[head].helpful.clear();
+        for (ActionId a : applicable) {
+          if (!forbidden.empty() && forbidden.contains(s, a)) continue;
+          State t = apply(task, s, a);
+          ++stats.generated;
+          if (!visited.insert(t).second) continue;
+          int id = static_cast<int>(nodes.size());
+          Evaluation e = evaluate_and_learn(task, heuristic, t, stats);
+          if (e.dead_end) continue;
+          if (!e.learned_facts.empty()) visited.insert(t);
+          nodes.push_back(BfsNode{static_cast<int>(head), a, t, {}});
+          if (e.h < current_eval.h) {
+            found = id;
+            found_state = std::move(t);
+            found_eval = std::move(e);
+            break;
+          }
+          nodes[id].helpful = std::move(e.helpful_actions);
+          if (static_cast<long>(nodes.size()) > options.max_states_per_iteration) break;
+        }
+        if (static_cast<long>(nodes.size()) > options.max_states_per_iteration) break;
+      }
+      if (found < 0) return finish(SearchStatus::Failed);
+
+      std::vector<ActionId> path;
+      for (int n = found; nodes[n].parent >= 0; n = nodes[n].parent) path.push_back(nodes[n].action);
+      std::reverse(path.begin(), path.end());
+
+      // Commit the path, transition by transition, unless execution refuses one.
+      bool refused = false;
+      if (options.validator) {
+        State s = current;
+        for (ActionId a : path) {
+          State t = apply(task, s, a);
+          TransitionCheck check = options.validator->check(s, a, t);
+          if (!check.accepted) {
+            ++stats.rejected_transitions;
+            State updated = s;
+            add_facts(task, updated, check.facts_to_add);
+            if (updated == s) forbidden.add(s, a);
+            current = updated;
+            current_eval = evaluate_and_learn(task, heuristic, current, stats);
+            if (current_eval.dead_end) return finish(SearchStatus::Failed);
+            refused = true;
+            break;
+          }
+          result.plan.push_back(a);
+          s = std::move(t);
+        }
+      } else {
+        result.plan.insert(result.plan.end(), path.begin(), path.end());
+      }
+      if (refused) continue;
+      current = std::move(found_state);
+      current_eval = std::move(found_eval);
+    }
+  } catch (const TimeoutError&) {
+    return finish(SearchStatus::Timeout);
+  }
+  return finish(SearchStatus::Solved);
+}
+
+}  // namespace htamp::task

@@ -1,0 +1,25 @@
+// FF's enforced hill-climbing: from the current state, a breadth-first search (over helpful actions
+// only, by default) for a strictly better state; commit the path to it and repeat. Gives up (Failed)
+// when a breadth-first search exhausts its space without improvement; proves nothing then, except
+// when the start state itself is a relaxed dead end (Unsolvable).
+//
+// Successors are tried in the order of the helpful-action list (sorted by action id) and breadth-first
+// in FIFO order, so the result is deterministic.
+#pragma once
+
+#include "task/deadline.h"
+#include "task/heuristic.h"
+#include "task/search.h"
+
+namespace htamp::task {
+
+struct EhcOptions {
+  bool helpful_actions_only = true;
+  Deadline deadline;
+  TransitionValidator* validator = nullptr;  // optional, see search.h
+  long max_states_per_iteration = 20'000'000;
+};
+
+SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options);
+
+}  // namespace htamp::task

@@ -1,0 +1,51 @@
+// From the lifted PDDL task to the ground Task FF searches.
+//
+// Normalization (what FF handles):
+//   * formulas to negation normal form (imply removed, negations pushed to atoms), quantifiers
+//     expanded over the objects of their types, disjunctions split: a precondition becomes one ground
+//     action per disjunct of its DNF; an effect condition becomes one conditional effect per disjunct;
+//     a disjunctive goal becomes auxiliary actions that add an artificial goal fact;
+//   * conditional effects stay conditional effects (nested whens and foralls are flattened);
+//   * negative literals become complement facts (see task.h).
+// Grounding by relaxed reachability: parameters are bound in a backtracking search pruned by the
+// static atoms and by the atoms reachable so far, iterated to a fixpoint, then the ground actions are
+// filtered once more by exact relaxed reachability (conditional effects included).
+// Static facts are compiled away (true ones dropped from preconditions, actions needing false ones
+// dropped), and so are facts that no reachable action changes — except the atoms of predicates the
+// caller marks as dynamic. HTAMP adds isCrit, UnReach and Infeas atoms during search, which no initial
+// state holds and no action adds: for those predicates every atom is treated as possibly true and
+// possibly false, so the actions that mention them are kept, with the literals, and the facts exist
+// in the Task for the caller to set (Task::find_fact, set_fact in successor.h).
+#pragma once
+
+#include <cstddef>
+#include <set>
+#include <string>
+
+#include "pddl/ast.h"
+#include "task/deadline.h"
+#include "task/task.h"
+
+namespace htamp::task {
+
+struct GroundingOptions {
+  std::set<std::string> dynamic_predicates;  // lower-case predicate names
+  Deadline deadline;
+  // A formula whose DNF would exceed this many literals is refused (InputError) instead of
+  // exhausting memory.
+  size_t max_dnf_literals = 2000000;
+};
+
+struct GroundingStatistics {
+  long candidate_bindings = 0;  // parameter bindings that passed the pruning
+  int reachability_passes = 0;
+  int ground_actions = 0;
+  int facts = 0;
+};
+
+// Throws InputError for unknown dynamic predicates or formulas too large to normalize, and
+// TimeoutError when the deadline expires.
+Task ground(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options = {},
+            GroundingStatistics* statistics = nullptr);
+
+}  // namespace htamp::task
