@@ -7,6 +7,7 @@
 namespace htamp::cli {
 // One line per layer that has commands (definitions in cmd_<layer>.cpp).
 // (registrations are appended below by each layer)
+void register_pddl_commands(CLI::App&, CommandContext&);
 }  // namespace htamp::cli
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "htamp 0.1");
   CommandContext ctx;
   // REGISTER-COMMANDS (each layer adds one call here)
+  register_pddl_commands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
