@@ -1,0 +1,3 @@
+add_executable(collision_test collision_world_test.cpp allowed_collisions_test.cpp aabb_test.cpp)
+target_link_libraries(collision_test PRIVATE htamp_collision GTest::gtest_main)
+gtest_discover_tests(collision_test)
