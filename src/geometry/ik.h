@@ -22,6 +22,7 @@ struct IkRequest {
   uint64_t seed = 0;                    // for the random restarts
   // Optional acceptance test, e.g. "collision-free": solutions it rejects are not returned.
   std::function<bool(const ArmConfig&)> accept;
+  int max_iterations = 100;             // damped least-squares iterations per restart
 };
 
 struct IkResult {
@@ -36,7 +37,19 @@ class IkSolver {
   IkResult solve(const IkRequest& request) const;
   const ArmKinematics& kinematics() const { return kin_; }
 
+  // Pose error of q against target: position (m) and rotation angle (rad).
+  struct PoseError {
+    double position = 0, orientation = 0;
+  };
+  PoseError error(const ArmConfig& q, const Pose& target) const;
+
  private:
+  // One Levenberg-Marquardt descent from q (changed in place, kept within limits); true if it reached
+  // the tolerances.
+  bool descend(ArmConfig& q, const IkRequest& request) const;
+  // Maps q into the limits: revolute joints by whole turns where that fits, then by clamping.
+  void into_limits(ArmConfig& q) const;
+
   ArmKinematics kin_;
 };
 

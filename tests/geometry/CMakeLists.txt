@@ -4,3 +4,8 @@ add_executable(geometry_test
   fk_test.cpp)
 target_link_libraries(geometry_test PRIVATE htamp_geometry GTest::gtest_main)
 gtest_discover_tests(geometry_test)
+
+# The MuJoCo model against the URDF (needs mujoco).
+add_executable(geometry_mjcf_test mjcf_test.cpp)
+target_link_libraries(geometry_mjcf_test PRIVATE htamp_geometry mujoco::mujoco GTest::gtest_main)
+gtest_discover_tests(geometry_mjcf_test)
