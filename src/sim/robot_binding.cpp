@@ -15,7 +15,7 @@ RobotBinding yumi_binding() {
     for (const char* axis : axes) arm.joints.push_back(std::string("yumi_joint_") + axis + "_" + s);
     arm.finger_joints = {"gripper_" + s + "_joint", "gripper_" + s + "_joint_m"};
     arm.finger_bodies = {"gripper_" + s + "_finger_r", "gripper_" + s + "_finger_l"};
-    arm.hand_body = "gripper_" + s + "_base";
+    arm.hand_body = "yumi_flange_" + s;  // carries the gripper body and both fingers
     arm.tcp_site = "tcp_" + s;
   }
   return b;
