@@ -8,6 +8,7 @@ namespace htamp::cli {
 // One line per layer that has commands (definitions in cmd_<layer>.cpp).
 // (registrations are appended below by each layer)
 void register_pddl_commands(CLI::App&, CommandContext&);
+void register_sim_commands(CLI::App&, CommandContext&);
 }  // namespace htamp::cli
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   CommandContext ctx;
   // REGISTER-COMMANDS (each layer adds one call here)
   register_pddl_commands(app, ctx);
+  register_sim_commands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
