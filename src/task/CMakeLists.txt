@@ -11,6 +11,7 @@ add_library(htamp_task STATIC
   state_registry.cpp
   enforced_hill_climbing.cpp
   best_first_search.cpp
+  goal_agenda.cpp
   ff_planner.cpp
   plan_validator.cpp
   solve.cpp)

@@ -65,7 +65,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   };
   // Evaluates the node's state and puts its successors into the open lists; false on a dead end.
   auto expand = [&](State s, int id) {
-    Evaluation e = evaluate_and_learn(task, heuristic, s, stats);
+    Evaluation e = evaluate_and_learn(task, heuristic, s, task.goal, stats);
     if (e.dead_end) return false;
     if (!e.learned_facts.empty()) {
       auto [updated, fresh] = registry.insert(s);
@@ -90,7 +90,10 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   try {
     auto [root, fresh_root] = register_node(start, -1, -1);
     (void)fresh_root;
-    if (is_goal(task, start)) return finish(SearchStatus::Solved);
+    if (is_goal(task, start)) {
+      result.end_state = start;
+      return finish(SearchStatus::Solved);
+    }
     if (!expand(start, root)) return finish(SearchStatus::Unsolvable);
     while (!open[0].empty() || !open[1].empty()) {
       options.deadline.check();
@@ -130,6 +133,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
       (void)fresh;
       if (is_goal(task, child)) {
         extract_plan(id);
+        result.end_state = child;
         return finish(SearchStatus::Solved);
       }
       if (registry.size() > options.max_states) return finish(SearchStatus::Failed);

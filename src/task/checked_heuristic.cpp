@@ -4,11 +4,11 @@
 
 namespace htamp::task {
 
-Evaluation CheckedRelaxedPlanHeuristic::evaluate(const State& s) {
+Evaluation CheckedRelaxedPlanHeuristic::evaluate_towards(const State& s, const std::vector<FactId>& goal) {
   State current = s;
   std::vector<FactId> learned;
   for (int updates = 0;; ++updates) {
-    Evaluation e = base_.evaluate(current);
+    Evaluation e = base_.evaluate_towards(current, goal);
     e.learned_facts.insert(e.learned_facts.begin(), learned.begin(), learned.end());
     if (e.dead_end) return e;
     RelaxedPlanCheck check = checker_.check(current, e);

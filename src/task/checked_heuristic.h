@@ -33,7 +33,9 @@ class CheckedRelaxedPlanHeuristic : public Heuristic {
       : task_(task), base_(base), checker_(checker), max_updates_(max_updates) {}
 
   // A rejection that adds nothing new, or more than max_updates rejections, makes the state a dead end.
-  Evaluation evaluate(const State& s) override;
+  Evaluation evaluate(const State& s) override { return evaluate_towards(s, task_.goal); }
+  Evaluation evaluate_towards(const State& s, const std::vector<FactId>& goal) override;
+  bool supports_other_goals() const override { return base_.supports_other_goals(); }
   std::string name() const override { return "checked-" + base_.name(); }
 
  private:

@@ -35,12 +35,13 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
   std::vector<BfsNode> nodes;
   std::vector<ActionId> applicable;
 
+  const std::vector<FactId>& goal = options.goal.empty() ? task.goal : options.goal;
   State current = start;
-  Evaluation current_eval = evaluate_and_learn(task, heuristic, current, stats);
+  Evaluation current_eval = evaluate_and_learn(task, heuristic, current, goal, stats);
   if (current_eval.dead_end) return finish(SearchStatus::Unsolvable);
 
   try {
-    while (!is_goal(task, current)) {
+    while (!current.contains_all(goal)) {
       // Breadth-first search for a state with a smaller h than the current one.
       visited.clear();
       nodes.clear();
@@ -51,6 +52,7 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
       Evaluation found_eval;
       for (size_t head = 0; head < nodes.size() && found < 0; ++head) {
         options.deadline.check();
+        if (options.max_evaluations > 0 && stats.evaluated > options.max_evaluations) return finish(SearchStatus::Failed);
         State s = nodes[head].state;
         ++stats.expanded;
         if (options.helpful_actions_only) {
@@ -65,7 +67,7 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
           ++stats.generated;
           if (!visited.insert(t).second) continue;
           int id = static_cast<int>(nodes.size());
-          Evaluation e = evaluate_and_learn(task, heuristic, t, stats);
+          Evaluation e = evaluate_and_learn(task, heuristic, t, goal, stats);
           if (e.dead_end) continue;
           if (!e.learned_facts.empty()) visited.insert(t);
           nodes.push_back(BfsNode{static_cast<int>(head), a, t, {}});
@@ -99,7 +101,7 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
             add_facts(task, updated, check.facts_to_add);
             if (updated == s) forbidden.add(s, a);
             current = updated;
-            current_eval = evaluate_and_learn(task, heuristic, current, stats);
+            current_eval = evaluate_and_learn(task, heuristic, current, goal, stats);
             if (current_eval.dead_end) return finish(SearchStatus::Failed);
             refused = true;
             break;
@@ -117,6 +119,7 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
   } catch (const TimeoutError&) {
     return finish(SearchStatus::Timeout);
   }
+  result.end_state = current;
   return finish(SearchStatus::Solved);
 }
 

@@ -18,6 +18,9 @@ struct EhcOptions {
   Deadline deadline;
   TransitionValidator* validator = nullptr;  // optional, see search.h
   long max_states_per_iteration = 20'000'000;
+  long max_evaluations = 0;  // 0: unlimited; beyond it the search gives up (Failed)
+  // Aim at this conjunction instead of the task's goal (an agenda entry); empty: the task's goal.
+  std::vector<FactId> goal;
 };
 
 SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options);

@@ -12,9 +12,9 @@ FfHeuristic::FfHeuristic(const Task& task)
       marked_at_(task.num_facts(), -1),
       selected_level_(task.num_actions(), -1) {}
 
-Evaluation FfHeuristic::evaluate(const State& s) { return evaluate_for_goal(s, task_.goal); }
+Evaluation FfHeuristic::evaluate(const State& s) { return evaluate_towards(s, task_.goal); }
 
-Evaluation FfHeuristic::evaluate_for_goal(const State& s, const std::vector<FactId>& goal) {
+Evaluation FfHeuristic::evaluate_towards(const State& s, const std::vector<FactId>& goal) {
   Evaluation e;
   if (!graph_.build(s, goal)) {
     e.dead_end = true;

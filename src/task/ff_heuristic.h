@@ -20,8 +20,9 @@ class FfHeuristic : public Heuristic {
   Evaluation evaluate(const State& s) override;
   std::string name() const override { return "ff"; }
 
-  // The same for any conjunction of facts as goal (e.g. a subgoal of a geometric heuristic).
-  Evaluation evaluate_for_goal(const State& s, const std::vector<FactId>& goal);
+  // The same for any conjunction of facts as goal (an agenda entry, a subgoal of a geometric heuristic).
+  Evaluation evaluate_towards(const State& s, const std::vector<FactId>& goal) override;
+  bool supports_other_goals() const override { return true; }
 
   const RelaxedPlanningGraph& graph() const { return graph_; }
 

@@ -1,5 +1,6 @@
-// FF's search strategy: enforced hill-climbing with helpful-action pruning, and when it fails,
-// greedy best-first search from the start on the same heuristic (complete). Or best-first alone.
+// FF's search strategy: enforced hill-climbing with helpful-action pruning, goal entry by goal entry
+// along the goal agenda (goal_agenda.h), and when it fails, greedy best-first search from the start on
+// the same heuristic towards the whole goal (complete). Or best-first alone.
 #pragma once
 
 #include "task/best_first_search.h"
@@ -13,6 +14,7 @@ struct PlannerOptions {
   SearchMode mode = SearchMode::EnforcedHillClimbing;
   Deadline deadline;
   TransitionValidator* validator = nullptr;
+  bool goal_agenda = true;  // used only with a heuristic that supports other goals
 };
 
 struct PlannerResult {

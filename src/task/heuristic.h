@@ -42,7 +42,15 @@ struct Evaluation {
 class Heuristic {
  public:
   virtual ~Heuristic() = default;
+  // Towards the task's goal.
   virtual Evaluation evaluate(const State& s) = 0;
+  // Towards a conjunction of facts (an entry of the goal agenda). A heuristic that cannot aim at
+  // another goal keeps the default, and the planner then does not use a goal agenda with it.
+  virtual Evaluation evaluate_towards(const State& s, const std::vector<FactId>& goal) {
+    (void)goal;
+    return evaluate(s);
+  }
+  virtual bool supports_other_goals() const { return false; }
   virtual std::string name() const = 0;
 };
 

@@ -16,9 +16,10 @@ RelaxedPlanningGraph::RelaxedPlanningGraph(const Task& task)
   };
   for (ActionId a = 0; a < task.num_actions(); ++a) {
     const GroundAction& action = task.actions[a];
-    operators_.push_back(RelaxedOperator{a, action.pre, relaxed_adds(action.add, action.del)});
-    for (const ConditionalEffect& e : action.conditional) {
-      RelaxedOperator op{a, action.pre, relaxed_adds(e.add, e.del)};
+    operators_.push_back(RelaxedOperator{a, -1, action.pre, relaxed_adds(action.add, action.del)});
+    for (size_t k = 0; k < action.conditional.size(); ++k) {
+      const ConditionalEffect& e = action.conditional[k];
+      RelaxedOperator op{a, static_cast<int>(k), action.pre, relaxed_adds(e.add, e.del)};
       op.pre.insert(op.pre.end(), e.condition.begin(), e.condition.end());
       std::sort(op.pre.begin(), op.pre.end());
       op.pre.erase(std::unique(op.pre.begin(), op.pre.end()), op.pre.end());

@@ -18,6 +18,7 @@ namespace htamp::task {
 
 struct RelaxedOperator {
   ActionId action = -1;
+  int effect = -1;  // -1: the unconditional part; else index into the action's conditional effects
   std::vector<FactId> pre;
   std::vector<FactId> add;
 };

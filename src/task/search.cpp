@@ -29,9 +29,10 @@ std::vector<ActionId> plan_without_auxiliary(const Task& task, const std::vector
 
 namespace htamp::task {
 
-Evaluation evaluate_and_learn(const Task& task, Heuristic& h, State& s, SearchStatistics& stats) {
+Evaluation evaluate_and_learn(const Task& task, Heuristic& h, State& s, const std::vector<FactId>& goal,
+                              SearchStatistics& stats) {
   ++stats.evaluated;
-  Evaluation e = h.evaluate(s);
+  Evaluation e = &goal == &task.goal ? h.evaluate(s) : h.evaluate_towards(s, goal);
   add_facts(task, s, e.learned_facts);
   return e;
 }

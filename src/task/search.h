@@ -45,6 +45,7 @@ struct SearchStatistics {
 struct SearchResult {
   SearchStatus status = SearchStatus::Failed;
   std::vector<ActionId> plan;  // auxiliary actions included; see plan_without_auxiliary
+  State end_state;             // when solved: the state the plan reaches (with learned facts)
   SearchStatistics statistics;
 };
 
@@ -67,8 +68,9 @@ std::vector<ActionId> plan_without_auxiliary(const Task& task, const std::vector
 
 namespace htamp::task {
 
-// Evaluates `s` and adds the facts the heuristic learned to it (so `s` may change).
-Evaluation evaluate_and_learn(const Task& task, Heuristic& h, State& s, SearchStatistics& stats);
+// Evaluates `s` towards `goal` and adds the facts the heuristic learned to it (so `s` may change).
+Evaluation evaluate_and_learn(const Task& task, Heuristic& h, State& s, const std::vector<FactId>& goal,
+                              SearchStatistics& stats);
 
 // Transitions a validator refused without naming a fact: never tried again.
 class ForbiddenTransitions {
