@@ -1,0 +1,22 @@
+// Times for a joint-space path so a position-controlled arm can follow it: the whole path is traversed with
+// one smooth (smoothstep) progress profile, starting and ending at rest, no joint faster than its limit.
+#pragma once
+
+#include <vector>
+
+#include "sim/plan.h"
+
+namespace htamp::sim {
+
+struct PathTimingLimits {
+  double max_joint_speed = 0.6;  // rad/s, every joint
+  double min_duration = 0.2;     // s, even for tiny motions
+  double max_sample_step = 0.02; // rad between the step's rows
+};
+
+// A trajectory step for `arm` through `waypoints` (rows of joint values). Consecutive duplicates are
+// dropped; a single distinct waypoint gives a hold of min_duration.
+PlanStep timed_trajectory(PlanArm arm, const std::vector<std::vector<double>>& waypoints,
+                          const PathTimingLimits& limits = {});
+
+}  // namespace htamp::sim
