@@ -266,8 +266,9 @@ class FormulaReader {
     } else if (h == "not") {
       if (n != 1) fail(e, "expected exactly one atom in '(not ...)', found " + std::to_string(n));
       const SExpr& a = e.children[1];
+      static const std::set<std::string> kConnectives = {"=", "and", "or", "not", "imply", "exists", "forall", "when"};
       if (!a.is_list || a.children.empty() || a.children.front().is_list || !is_plain_name(a.children.front().symbol) ||
-          a.children.front().symbol == "=")
+          kConnectives.count(a.children.front().symbol))
         fail(a, "expected an atom '(predicate ...)' to delete, found " + a.describe());
       eff.kind = Effect::Kind::Delete;
       eff.predicate = atom(a, scope, eff.args);

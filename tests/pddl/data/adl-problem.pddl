@@ -1,0 +1,6 @@
+(define (problem two-rooms)
+  (:domain lights)
+  (:objects hall kitchen - room s1 - switch l1 - lamp b1 - bulb)
+  (:init (at hall) (in main hall) (in s1 kitchen) (in l1 hall) (in b1 kitchen)
+         (wired main l1) (wired s1 b1) (broken b1))
+  (:goal (and (on l1) (on b1) (forall (?r - room) (visited ?r)))))
