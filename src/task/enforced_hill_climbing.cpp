@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <unordered_map>
 
 #include "task/state_registry.h"
 #include "task/successor.h"
@@ -31,6 +32,14 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
 
   SuccessorGenerator successors(task);
   ForbiddenTransitions forbidden;
+  // Facts a refused transition taught about a state: re-applied whenever the search meets that state
+  // again, so that a refusal cannot send EHC round in a cycle.
+  std::unordered_map<State, std::vector<FactId>, StateHash> taught;
+  auto recall = [&](State& s) {
+    if (taught.empty()) return;
+    auto it = taught.find(s);
+    if (it != taught.end()) add_facts(task, s, it->second);
+  };
   StateRegistry visited(task.num_facts());
   std::vector<BfsNode> nodes;
   std::vector<ActionId> applicable;
@@ -65,6 +74,7 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
           if (!forbidden.empty() && forbidden.contains(s, a)) continue;
           State t = apply(task, s, a);
           ++stats.generated;
+          recall(t);
           if (!visited.insert(t).second) continue;
           int id = static_cast<int>(nodes.size());
           Evaluation e = evaluate_and_learn(task, heuristic, t, goal, stats);
@@ -99,7 +109,10 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
             ++stats.rejected_transitions;
             State updated = s;
             add_facts(task, updated, check.facts_to_add);
-            if (updated == s) forbidden.add(s, a);
+            if (updated == s)
+              forbidden.add(s, a);
+            else
+              taught[s] = check.facts_to_add;
             current = updated;
             current_eval = evaluate_and_learn(task, heuristic, current, goal, stats);
             if (current_eval.dead_end) return finish(SearchStatus::Failed);

@@ -1,0 +1,17 @@
+add_executable(task_test
+  test_support.cpp
+  grounding_test.cpp
+  ff_heuristic_test.cpp
+  search_test.cpp
+  validator_test.cpp
+  tabletop_test.cpp)
+target_link_libraries(task_test PRIVATE htamp_task GTest::gtest_main)
+target_compile_definitions(task_test PRIVATE
+  HTAMP_PDDL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/pddl/data"
+  HTAMP_TABLETOP_DIR="${PROJECT_SOURCE_DIR}/domains/tabletop")
+gtest_discover_tests(task_test)
+
+# The IPC sweep of the acceptance criteria: minutes, so only with `ctest -L heavy`.
+add_executable(task_ipc_sweep_test ipc_sweep_test.cpp)
+target_link_libraries(task_ipc_sweep_test PRIVATE htamp_task GTest::gtest_main)
+gtest_discover_tests(task_ipc_sweep_test PROPERTIES LABELS heavy DISCOVERY_TIMEOUT 30)
