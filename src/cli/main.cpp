@@ -9,6 +9,7 @@ namespace htamp::cli {
 // (registrations are appended below by each layer)
 void register_pddl_commands(CLI::App&, CommandContext&);
 void register_sim_commands(CLI::App&, CommandContext&);
+void register_geometry_commands(CLI::App&, CommandContext&);
 }  // namespace htamp::cli
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "htamp 0.1");
   CommandContext ctx;
   // REGISTER-COMMANDS (each layer adds one call here)
+  register_geometry_commands(app, ctx);
   register_pddl_commands(app, ctx);
   register_sim_commands(app, ctx);
   try {
