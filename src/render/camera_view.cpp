@@ -36,9 +36,10 @@ mjvCamera make_camera(CameraView view, const CameraTarget& target) {
   switch (view) {
     case CameraView::Front:
       cam.azimuth = 180;
-      cam.elevation = -30;
-      cam.distance = 2.6 * e;
-      cam.lookat[2] += 0.12;  // aim a little above the table so the robot's shoulders stay in view
+      cam.elevation = -28;
+      cam.distance = 2.5 * e;
+      cam.lookat[0] -= 0.1;   // towards the robot: the front of the table is empty space
+      cam.lookat[2] += 0.18;  // aim above the table so the robot's shoulders stay in view
       break;
     case CameraView::Top:
       cam.azimuth = 180;

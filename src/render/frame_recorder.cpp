@@ -7,7 +7,7 @@
 namespace htamp::render {
 
 FrameRecorder::FrameRecorder(const mjModel* m, const RecordingOptions& options)
-    : options_(options), renderer_(m, options.width, options.height) {
+    : options_(options), renderer_(m, options.width, options.height, options.quality) {
   if (options_.fps <= 0) throw std::runtime_error("--fps must be positive");
   if (!options_.frames_dir.empty()) {
     std::error_code ec;

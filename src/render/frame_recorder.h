@@ -24,6 +24,7 @@ struct RecordingOptions {
   int height = 480;
   CameraView camera = CameraView::Front;
   CameraTarget target;
+  RenderQuality quality = RenderQuality::fast();  // frames are many: no shadows by default
   ContactSheetLayout sheet;
 
   bool any() const { return !frames_dir.empty() || !video_path.empty() || !contact_sheet_path.empty(); }

@@ -4,9 +4,17 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "core/error.h"
+
 namespace htamp::render {
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height)
+RenderQuality parse_render_quality(const std::string& name) {
+  if (name == "fast") return RenderQuality::fast();
+  if (name == "full") return RenderQuality::full();
+  throw InputError("unknown render quality '" + name + "' (fast or full)");
+}
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height, const RenderQuality& quality)
     : m_(m), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
     throw std::runtime_error("render size must be between 1x1 and 8192x8192");
@@ -19,12 +27,16 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height)
   mjr_defaultContext(&con_);
   mjv_defaultOption(&opt_);
   mjv_makeScene(m, &scene_, 10000);
-  // MuJoCo sizes its offscreen framebuffer from the model's <visual><global offwidth offheight>. Rather than
-  // require every scene file to declare the frame size, hand mjr_makeContext a shallow copy of the model
-  // header with the size wanted; it only reads from it.
+  scene_.flags[mjRND_SHADOW] = quality.shadows;
+  scene_.flags[mjRND_REFLECTION] = quality.reflections;
+  // MuJoCo sizes its offscreen framebuffer (and its multisampling and shadow map) from the model's <visual>
+  // settings. Rather than require every scene file to declare them, hand mjr_makeContext a shallow copy of
+  // the model header with the values wanted; it only reads from it.
   mjModel sized = *m;
   sized.vis.global.offwidth = width;
   sized.vis.global.offheight = height;
+  sized.vis.quality.offsamples = quality.multisamples;
+  sized.vis.quality.shadowsize = quality.shadow_size;
   mjr_makeContext(&sized, &con_, mjFONTSCALE_150);
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) {

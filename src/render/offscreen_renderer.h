@@ -13,10 +13,24 @@
 
 namespace htamp::render {
 
+// Software rendering (llvmpipe) pays for every effect per pixel; these trade looks for frames per second.
+struct RenderQuality {
+  int multisamples = 4;      // anti-aliasing samples (0 = off)
+  int shadow_size = 2048;    // shadow map texture size
+  bool shadows = true;
+  bool reflections = true;   // the floor's reflection (a second pass over the scene)
+
+  static RenderQuality full() { return {}; }
+  static RenderQuality fast() { return {0, 1024, false, false}; }
+};
+
+// "fast" or "full"; throws htamp::InputError otherwise.
+RenderQuality parse_render_quality(const std::string& name);
+
 class OffscreenRenderer {
  public:
   // The model must outlive the renderer. Throws std::runtime_error when OSMesa or MuJoCo cannot set up.
-  OffscreenRenderer(const mjModel* m, int width, int height);
+  OffscreenRenderer(const mjModel* m, int width, int height, const RenderQuality& quality = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
