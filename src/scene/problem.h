@@ -28,13 +28,14 @@ namespace htamp::scene {
 using Pose = Eigen::Isometry3d;  // "a_T_b": pose of b in frame a
 using Rgba = std::array<float, 4>;
 
-// The support surface everything starts on. Its numbers come from the robot model (mjcf/yumi.xml) so the
-// MuJoCo scene and the planner agree; a problem file may only restate them.
+// The support surface everything starts on. Its numbers come from the robot model (mjcf/yumi.xml's "table"
+// geom, mirrored in geometry/yumi_constants.h; tests/scene checks they agree) so the MuJoCo scene and the
+// planner agree; a problem file may only restate them.
 struct Table {
-  Eigen::Vector2d center = Eigen::Vector2d(0.45, 0.0);  // world x, y of the top's centre
-  Eigen::Vector2d size = Eigen::Vector2d(0.7, 1.2);     // full extent along world x, y
-  double top_z = 0.0;                                   // world height of the top surface
-  double thickness = 0.05;
+  Eigen::Vector2d center = Eigen::Vector2d(0.46, 0.0);  // world x, y of the top's centre
+  Eigen::Vector2d size = Eigen::Vector2d(0.6, 1.0);     // full extent along world x, y
+  double top_z = 0.1;                                   // world height of the top surface
+  double thickness = 0.1;
 };
 
 enum class ShapeKind { Box, Cylinder };
@@ -142,13 +143,13 @@ struct Reachability {
 };
 
 // Joint values, chain order ABB 1, 2, 7, 3, 4, 5, 6 (as geometry::ArmConfig); fingers 0 (closed) .. 0.025 m.
-// The default is ABB's folded "home" posture (axes 1..7 = 0, -130, 30, 0, 40, 0, ±135 degrees): both hands
-// tucked in front of the body, clear of the table's workspace.
+// The default is the model's "home" keyframe (mjcf/yumi.xml, geometry/yumi_constants.h): both hands above
+// the table, pointing down, clear of the objects.
 struct RobotStart {
-  std::array<double, 7> left{0.0, -2.2689, 2.3562, 0.5236, 0.0, 0.6981, 0.0};
-  std::array<double, 7> right{0.0, -2.2689, -2.3562, 0.5236, 0.0, 0.6981, 0.0};
-  double gripper_left = 0.025;
-  double gripper_right = 0.025;
+  std::array<double, 7> left{-0.4097, -0.7202, 0.8294, 0.8249, -1.4927, -0.7577, -1.0216};
+  std::array<double, 7> right{0.4075, -0.7209, -0.8301, 0.8248, 1.4920, -0.7591, 1.0218};
+  double gripper_left = 0.02;
+  double gripper_right = 0.02;
 };
 
 // A goal literal, e.g. (on-region A tray), (on B A), (in-region C shelf2), (holding ?arm red).

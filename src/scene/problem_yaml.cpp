@@ -459,15 +459,21 @@ Problem parse_problem(const YAML::Node& root, const std::string& source) {
 
 // --- writing ---------------------------------------------------------------------------------------------
 
+// Adding 0.0 turns -0 into 0, so files do not show "-0".
+double tidy(double v) { return v + 0.0; }
+
 void flow_numbers(YAML::Emitter& out, std::initializer_list<double> values) {
   out << YAML::Flow << YAML::BeginSeq;
-  for (double v : values) out << v;
+  for (double v : values) out << tidy(v);
   out << YAML::EndSeq;
 }
 
+// Colours are floats; print them with the few digits they were written with.
+double tidy_color(float c) { return std::round(static_cast<double>(c) * 1e4) / 1e4; }
+
 void write_color(YAML::Emitter& out, const Rgba& c) {
   out << YAML::Key << "color";
-  flow_numbers(out, {c[0], c[1], c[2], c[3]});
+  flow_numbers(out, {tidy_color(c[0]), tidy_color(c[1]), tidy_color(c[2]), tidy_color(c[3])});
 }
 
 void write_grasps(YAML::Emitter& out, const GraspPolicy& g) {
@@ -483,7 +489,7 @@ void write_placement(YAML::Emitter& out, const Pose& pose) {
   const Eigen::Vector3d t = pose.translation();
   out << YAML::Key << "position";
   flow_numbers(out, {t.x(), t.y(), t.z()});
-  out << YAML::Key << "yaw" << YAML::Value << yaw_of(pose);
+  out << YAML::Key << "yaw" << YAML::Value << tidy(yaw_of(pose));
 }
 
 void write_rect(YAML::Emitter& out, const Region& g) {
