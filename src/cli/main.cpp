@@ -8,6 +8,7 @@ namespace htamp::cli {
 // One line per layer that has commands (definitions in cmd_<layer>.cpp).
 // (registrations are appended below by each layer)
 void register_pddl_commands(CLI::App&, CommandContext&);
+void register_scene_commands(CLI::App& app, CommandContext& ctx);
 void register_sim_commands(CLI::App&, CommandContext&);
 void register_geometry_commands(CLI::App&, CommandContext&);
 }  // namespace htamp::cli
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   // REGISTER-COMMANDS (each layer adds one call here)
   register_geometry_commands(app, ctx);
   register_pddl_commands(app, ctx);
+  register_scene_commands(app, ctx);
   register_sim_commands(app, ctx);
   try {
     app.parse(argc, argv);
