@@ -17,9 +17,10 @@ using scene::Problem;
 
 // Contact parameters of the objects. Stiffer than MuJoCo's default (solref 0.02) so that stacks do not sink
 // and a squeezed object does not creep out of the fingers; the time constant stays >= 2 timesteps, which
-// MuJoCo needs for a stable constraint. condim 4 adds torsional friction, so a grasped object does not
-// swing about the fingers' axis.
-constexpr const char* kObjectContact = R"(condim="4" solref="0.005 1" solimp="0.95 0.99 0.001")";
+// MuJoCo needs for a stable constraint. condim 3: a contact takes the larger condim of its two geoms, so
+// contacts with the finger pads (condim 4 in the robot file) keep the torsional friction that stops a
+// grasped object swinging about the fingers' axis, while the many resting contacts stay cheaper.
+constexpr const char* kObjectContact = R"(condim="3" solref="0.005 1" solimp="0.95 0.99 0.001")";
 
 std::string xyz(const Eigen::Vector3d& v) {
   std::ostringstream s;
