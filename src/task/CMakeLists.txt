@@ -12,6 +12,7 @@ add_library(htamp_task STATIC
   enforced_hill_climbing.cpp
   best_first_search.cpp
   goal_agenda.cpp
+  landmarks.cpp
   ff_planner.cpp
   plan_validator.cpp
   solve.cpp)

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <queue>
 
+#include "task/landmarks.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
 
@@ -44,20 +46,34 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
     return result;
   };
 
+  const std::vector<FactId>& goal = options.goal.empty() ? task.goal : options.goal;
+  const SearchStatus exhausted = options.goal.empty() ? SearchStatus::Unsolvable : SearchStatus::Failed;
   SuccessorGenerator successors(task);
   ForbiddenTransitions forbidden;
   StateRegistry registry(task.num_facts());
   std::vector<Node> nodes;
-  OpenList open[2];  // 0: all successors, 1: successors by helpful actions
-  long priority[2] = {0, 0};
+  // 0: all successors by h_FF, 1: successors by helpful actions by h_FF, 2 and 3: the same by the
+  // landmark count.
+  OpenList open[4];
+  long priority[4] = {0, 0, 0, 0};
   long sequence = 0;
-  int best_h = -1;
+  int best_h = -1, best_lm = -1;
   std::vector<ActionId> applicable;
+
+  std::unique_ptr<LandmarkGraph> landmarks;  // built inside the try below: it checks the deadline
+  std::vector<LandmarkGraph::Reached> reached;  // per node, when landmarks are used
 
   auto register_node = [&](const State& s, int parent, ActionId action) {
     auto [id, fresh] = registry.insert(s);
-    if (fresh) nodes.push_back(Node{parent, action});
+    if (fresh) {
+      nodes.push_back(Node{parent, action});
+      if (landmarks) reached.push_back(parent < 0 ? landmarks->initial_reached(s) : landmarks->progress(reached[parent], s));
+    }
     return std::make_pair(id, fresh);
+  };
+  auto copy_node = [&](int from) {
+    nodes.push_back(nodes[from]);
+    if (landmarks) reached.push_back(reached[from]);
   };
   auto extract_plan = [&](int id) {
     for (int n = id; nodes[n].parent >= 0; n = nodes[n].parent) result.plan.push_back(nodes[n].action);
@@ -65,45 +81,62 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   };
   // Evaluates the node's state and puts its successors into the open lists; false on a dead end.
   auto expand = [&](State s, int id) {
-    Evaluation e = evaluate_and_learn(task, heuristic, s, task.goal, stats);
+    Evaluation e = evaluate_and_learn(task, heuristic, s, goal, stats);
     if (e.dead_end) return false;
     if (!e.learned_facts.empty()) {
       auto [updated, fresh] = registry.insert(s);
-      if (fresh) nodes.push_back(nodes[id]);  // same path, more knowledge
+      if (fresh) copy_node(id);  // same path, more knowledge
       id = updated;
     }
     ++stats.expanded;
+    int lm = landmarks ? landmarks->count(reached[id], s) : 0;
+    bool progress = false;
     if (best_h < 0 || e.h < best_h) {
-      if (best_h >= 0) priority[1] -= options.preferred_boost;
+      progress = best_h >= 0;
       best_h = e.h;
+    }
+    if (landmarks && (best_lm < 0 || lm < best_lm)) {
+      progress = progress || best_lm >= 0;
+      best_lm = lm;
+    }
+    if (progress) {
+      priority[1] -= options.preferred_boost;
+      priority[3] -= options.preferred_boost;
     }
     successors.applicable_actions(s, applicable);
     for (ActionId a : applicable) {
       if (!forbidden.empty() && forbidden.contains(s, a)) continue;
+      bool helpful = options.use_helpful_actions &&
+                     std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a);
       open[0].push(OpenEntry{e.h, sequence++, id, a});
-      if (options.use_helpful_actions && std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a))
-        open[1].push(OpenEntry{e.h, sequence++, id, a});
+      if (helpful) open[1].push(OpenEntry{e.h, sequence++, id, a});
+      if (landmarks) {
+        open[2].push(OpenEntry{lm, sequence++, id, a});
+        if (helpful) open[3].push(OpenEntry{lm, sequence++, id, a});
+      }
     }
     return true;
   };
 
   try {
+    if (options.use_landmarks && options.goal.empty()) {
+      landmarks = std::make_unique<LandmarkGraph>(task, start, options.deadline);
+      if (landmarks->size() == 0) landmarks.reset();
+    }
     auto [root, fresh_root] = register_node(start, -1, -1);
     (void)fresh_root;
-    if (is_goal(task, start)) {
+    if (start.contains_all(goal)) {
       result.end_state = start;
       return finish(SearchStatus::Solved);
     }
-    if (!expand(start, root)) return finish(SearchStatus::Unsolvable);
-    while (!open[0].empty() || !open[1].empty()) {
+    if (!expand(start, root)) return finish(exhausted);
+    while (true) {
       options.deadline.check();
-      int q;
-      if (open[1].empty())
-        q = 0;
-      else if (open[0].empty())
-        q = 1;
-      else
-        q = priority[1] <= priority[0] ? 1 : 0;
+      // The non-empty open list with the lowest priority counter; preferred lists win ties.
+      int q = -1;
+      for (int k : {1, 3, 0, 2})
+        if (!open[k].empty() && (q < 0 || priority[k] < priority[q])) q = k;
+      if (q < 0) break;
       ++priority[q];
       OpenEntry entry = open[q].top();
       open[q].pop();
@@ -123,7 +156,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
           }
           auto [uid, fresh] = registry.insert(updated);
           if (fresh) {
-            nodes.push_back(nodes[entry.parent]);
+            copy_node(entry.parent);
             expand(updated, uid);
           }
           continue;
@@ -131,7 +164,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
       }
       auto [id, fresh] = register_node(child, entry.parent, entry.action);
       (void)fresh;
-      if (is_goal(task, child)) {
+      if (child.contains_all(goal)) {
         extract_plan(id);
         result.end_state = child;
         return finish(SearchStatus::Solved);
@@ -142,7 +175,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   } catch (const TimeoutError&) {
     return finish(SearchStatus::Timeout);
   }
-  return finish(SearchStatus::Unsolvable);
+  return finish(exhausted);
 }
 
 }  // namespace htamp::task

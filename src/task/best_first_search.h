@@ -4,8 +4,10 @@
 // Lazy evaluation (a node is evaluated when it is taken from the open list; its successors enter
 // with its h), a closed list of hashed bit-set states, and optionally a second open list with only
 // the successors reached by helpful actions, alternated with the first and boosted whenever h
-// improves. Ties are broken first-in first-out, so the search is deterministic. When the open lists
-// run empty, the task is proven unsolvable.
+// improves. Optionally (use_landmarks) the landmark-count heuristic (landmarks.h) guides two more
+// open lists, alternated with h_FF's as in LAMA; h_FF still detects dead ends. Ties are broken
+// first-in first-out, so the search is deterministic. When the open lists run empty, the task is
+// proven unsolvable.
 #pragma once
 
 #include "task/deadline.h"
@@ -16,10 +18,14 @@ namespace htamp::task {
 
 struct BestFirstOptions {
   bool use_helpful_actions = true;
+  bool use_landmarks = false;
   int preferred_boost = 1000;
   Deadline deadline;
   TransitionValidator* validator = nullptr;  // optional, see search.h
   long max_states = 30'000'000;              // memory guard: stop (Failed) beyond this many states
+  // Aim at this conjunction instead of the task's goal; empty: the task's goal. With another goal,
+  // an exhausted search proves nothing about the task (the result is then Failed).
+  std::vector<FactId> goal;
 };
 
 SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, const State& start,

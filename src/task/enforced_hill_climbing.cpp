@@ -18,6 +18,39 @@ struct BfsNode {
   std::vector<ActionId> helpful;
 };
 
+// True if a goal fact that became true from `s` to `t` is deleted by an action of t's relaxed plan.
+bool deletes_added_goal(const Task& task, const std::vector<FactId>& goal, const State& s, const State& t,
+                        const RelaxedPlan& plan) {
+  thread_local std::vector<FactId> added;
+  added.clear();
+  for (FactId g : goal)
+    if (t.test(g) && !s.test(g)) added.push_back(g);
+  if (added.empty()) return false;
+  auto deletes = [&](const std::vector<FactId>& del) {
+    for (FactId g : added) {
+      // A complement goal "not-f" is deleted by adding f.
+      const Fact& fact = task.facts[g];
+      if (!fact.is_complement && std::binary_search(del.begin(), del.end(), g)) return true;
+    }
+    return false;
+  };
+  auto adds_primary_of_complement = [&](const std::vector<FactId>& add) {
+    for (FactId g : added) {
+      const Fact& fact = task.facts[g];
+      if (fact.is_complement && std::binary_search(add.begin(), add.end(), fact.complement)) return true;
+    }
+    return false;
+  };
+  for (const auto& layer : plan.layers)
+    for (ActionId a : layer) {
+      const GroundAction& action = task.actions[a];
+      if (deletes(action.del) || adds_primary_of_complement(action.add)) return true;
+      for (const ConditionalEffect& c : action.conditional)
+        if (deletes(c.del) || adds_primary_of_complement(c.add)) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options) {
@@ -57,11 +90,14 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
       visited.insert(current);
       nodes.push_back(BfsNode{-1, -1, current, current_eval.helpful_actions});
       int found = -1;
+      long evaluated_at_start = stats.evaluated;
       State found_state;
       Evaluation found_eval;
       for (size_t head = 0; head < nodes.size() && found < 0; ++head) {
         options.deadline.check();
         if (options.max_evaluations > 0 && stats.evaluated > options.max_evaluations) return finish(SearchStatus::Failed);
+        if (options.max_plateau_evaluations > 0 && stats.evaluated - evaluated_at_start > options.max_plateau_evaluations)
+          return finish(SearchStatus::Failed);
         State s = nodes[head].state;
         ++stats.expanded;
         if (options.helpful_actions_only) {
@@ -79,6 +115,7 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
           int id = static_cast<int>(nodes.size());
           Evaluation e = evaluate_and_learn(task, heuristic, t, goal, stats);
           if (e.dead_end) continue;
+          if (options.added_goal_deletion && deletes_added_goal(task, goal, s, t, e.relaxed_plan)) continue;
           if (!e.learned_facts.empty()) visited.insert(t);
           nodes.push_back(BfsNode{static_cast<int>(head), a, t, {}});
           if (e.h < current_eval.h) {

@@ -15,10 +15,16 @@ namespace htamp::task {
 
 struct EhcOptions {
   bool helpful_actions_only = true;
+  // FF's added-goal deletion: drop a successor that achieved a goal which its own relaxed plan
+  // deletes again (that goal was achieved too early).
+  bool added_goal_deletion = true;
   Deadline deadline;
   TransitionValidator* validator = nullptr;  // optional, see search.h
   long max_states_per_iteration = 20'000'000;
   long max_evaluations = 0;  // 0: unlimited; beyond it the search gives up (Failed)
+  // A breadth-first plateau search that evaluates more states than this gives up (Failed): on
+  // large plateaus, complete best-first search is the better tool. 0: unlimited (pure FF).
+  long max_plateau_evaluations = 0;
   // Aim at this conjunction instead of the task's goal (an agenda entry); empty: the task's goal.
   std::vector<FactId> goal;
 };

@@ -11,14 +11,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
   SearchStatistics total;
   if (options.mode == SearchMode::EnforcedHillClimbing) {
     std::vector<std::vector<FactId>> agenda{task.goal};
-    if (options.goal_agenda && heuristic.supports_other_goals()) {
-      try {
-        agenda = compute_goal_agenda(task, start, heuristic, options.deadline);
-      } catch (const TimeoutError&) {
-        out.result.status = SearchStatus::Timeout;
-        return out;
-      }
-    }
+    if (options.goal_agenda && heuristic.supports_other_goals()) agenda = compute_goal_agenda(task);
     State current = start;
     std::vector<ActionId> plan;
     std::vector<FactId> goal_so_far;
@@ -27,6 +20,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
       EhcOptions ehc;
       ehc.deadline = options.deadline;
       ehc.validator = options.validator;
+      ehc.max_plateau_evaluations = options.max_plateau_evaluations;
       goal_so_far.insert(goal_so_far.end(), agenda[i].begin(), agenda[i].end());
       std::sort(goal_so_far.begin(), goal_so_far.end());
       if (i + 1 < agenda.size()) ehc.goal = goal_so_far;  // the last entry aims at the task's goal itself
@@ -56,6 +50,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
     out.used_fallback = true;
   }
   BestFirstOptions bfs;
+  bfs.use_landmarks = options.landmarks_in_best_first;
   bfs.deadline = options.deadline;
   bfs.validator = options.validator;
   out.result = greedy_best_first_search(task, heuristic, start, bfs);

@@ -15,6 +15,11 @@ struct PlannerOptions {
   Deadline deadline;
   TransitionValidator* validator = nullptr;
   bool goal_agenda = true;  // used only with a heuristic that supports other goals
+  // Enforced hill-climbing hands over to best-first search when one plateau search evaluates more
+  // states than this (0: never, as in FF).
+  long max_plateau_evaluations = 10000;
+  // The best-first search (fall-back or mode) also follows the landmark count, as LAMA does.
+  bool landmarks_in_best_first = true;
 };
 
 struct PlannerResult {
