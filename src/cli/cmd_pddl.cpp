@@ -196,7 +196,7 @@ void run_bench(const BenchArgs& args, CommandContext& ctx) {
   if (!args.out.empty()) {
     std::ofstream md(fs::path(args.out) / "summary.md");
     md << "Timeout " << args.timeout << " s per instance, search " << args.search
-       << "; times are wall-clock seconds in-process (parse + ground + search + validate excluded).\n\n"
+       << "; times are wall-clock seconds measured in-process: parse + ground + search + plan validation.\n\n"
        << summary.str();
   }
   ctx.exit_code = invalid_total == 0 ? kOk : kNegative;

@@ -1,7 +1,6 @@
 #include "task/best_first_search.h"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 #include <queue>
 
@@ -37,14 +36,10 @@ struct Node {
 
 SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, const State& start,
                                       const BestFirstOptions& options) {
-  auto t0 = std::chrono::steady_clock::now();
+  SearchClock clock;
   SearchResult result;
   SearchStatistics& stats = result.statistics;
-  auto finish = [&](SearchStatus status) {
-    result.status = status;
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return result;
-  };
+  auto finish = [&](SearchStatus status) { return clock.finish(result, status); };
 
   const std::vector<FactId>& goal = options.goal.empty() ? task.goal : options.goal;
   const SearchStatus exhausted = options.goal.empty() ? SearchStatus::Unsolvable : SearchStatus::Failed;

@@ -1,7 +1,6 @@
 #include "task/enforced_hill_climbing.h"
 
 #include <algorithm>
-#include <chrono>
 #include <unordered_map>
 
 #include "task/state_registry.h"
@@ -54,14 +53,10 @@ bool deletes_added_goal(const Task& task, const std::vector<FactId>& goal, const
 }  // namespace
 
 SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options) {
-  auto t0 = std::chrono::steady_clock::now();
+  SearchClock clock;
   SearchResult result;
   SearchStatistics& stats = result.statistics;
-  auto finish = [&](SearchStatus status) {
-    result.status = status;
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return result;
-  };
+  auto finish = [&](SearchStatus status) { return clock.finish(result, status); };
 
   SuccessorGenerator successors(task);
   ForbiddenTransitions forbidden;

@@ -9,6 +9,7 @@
 // action in that state.
 #pragma once
 
+#include <chrono>
 #include <vector>
 
 #include "task/state.h"
@@ -61,6 +62,20 @@ class TransitionValidator {
 };
 
 std::vector<ActionId> plan_without_auxiliary(const Task& task, const std::vector<ActionId>& plan);
+
+// Stamps a search result with its status and the time since construction.
+class SearchClock {
+ public:
+  SearchClock() : start_(std::chrono::steady_clock::now()) {}
+  SearchResult finish(SearchResult& result, SearchStatus status) const {
+    result.status = status;
+    result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    return result;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
 
 }  // namespace htamp::task
 

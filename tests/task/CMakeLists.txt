@@ -14,4 +14,4 @@ gtest_discover_tests(task_test)
 # The IPC sweep of the acceptance criteria: minutes, so only with `ctest -L heavy`.
 add_executable(task_ipc_sweep_test ipc_sweep_test.cpp)
 target_link_libraries(task_ipc_sweep_test PRIVATE htamp_task GTest::gtest_main)
-gtest_discover_tests(task_ipc_sweep_test PROPERTIES LABELS heavy DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(task_ipc_sweep_test PROPERTIES LABELS heavy TIMEOUT 7200 DISCOVERY_TIMEOUT 30)
