@@ -66,6 +66,28 @@ struct RecordingFlags {
   }
 };
 
+// Physics settings shared by the commands that run plans.
+struct PhysicsFlags {
+  bool weld = false;
+  double settle = 1.0;
+  double timestep = 0.002;
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_flag("--weld", weld, "attach grasped objects with welds instead of friction (diagnosis)");
+    cmd->add_option("--settle", settle, "seconds simulated after the last step (default 1)");
+    cmd->add_option("--timestep", timestep, "physics timestep in seconds (default 0.002)");
+  }
+  sim::RunOptions options() const {
+    if (!(timestep > 0 && timestep <= 0.01)) throw InputError("--timestep must be in (0, 0.01]");
+    if (settle < 0) throw InputError("--settle must be >= 0");
+    sim::RunOptions o;
+    o.execution.weld_grasps = weld;
+    o.execution.settle_time = settle;
+    o.scene.timestep = timestep;
+    return o;
+  }
+};
+
 void print_verdict(const sim::Verdict& v, const std::string& verdict_path) {
   const std::string json = sim::verdict_to_json(v);
   std::cout << json;
@@ -79,24 +101,20 @@ void print_verdict(const sim::Verdict& v, const std::string& verdict_path) {
 void register_execute(CLI::App& app, CommandContext& ctx) {
   struct Args {
     std::string problem, plan, verdict;
-    bool weld = false;
-    double settle = 1.0;
+    PhysicsFlags physics;
     RecordingFlags rec;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("execute", "run a hybrid plan in MuJoCo and judge the goal by physics");
   cmd->add_option("problem", args->problem, "problem file (YAML)")->required();
   cmd->add_option("plan", args->plan, "hybrid plan (JSON, docs/plan-format.md)")->required();
-  cmd->add_flag("--weld", args->weld, "attach grasped objects with welds instead of friction (diagnosis)");
-  cmd->add_option("--settle", args->settle, "seconds simulated after the last step (default 1)");
+  args->physics.add_to(cmd);
   cmd->add_option("--verdict", args->verdict, "also write the verdict JSON to this file");
   args->rec.add_to(cmd);
   cmd->callback([args, &ctx]() {
     const scene::Problem problem = scene::load_problem_file(args->problem);
     const sim::HybridPlan plan = sim::read_plan_file(args->plan);
-    sim::RunOptions options;
-    options.execution.weld_grasps = args->weld;
-    options.execution.settle_time = args->settle;
+    const sim::RunOptions options = args->physics.options();
     const render::RecordingOptions rec = args->rec.options(problem);
     sim::PlanRunner runner(problem, options);
     std::unique_ptr<render::FrameRecorder> recorder;
@@ -143,7 +161,7 @@ struct PickPlaceRun {
   sim::Verdict verdict;
 };
 
-PickPlaceRun run_pick_place(uint64_t seed, bool weld, const geometry::RobotModel& robot,
+PickPlaceRun run_pick_place(uint64_t seed, const sim::RunOptions& ro, const geometry::RobotModel& robot,
                             const RecordingFlags* recording) {
   PickPlaceRun run;
   run.scene = sim::make_pick_place_scene(seed);
@@ -152,8 +170,6 @@ PickPlaceRun run_pick_place(uint64_t seed, bool weld, const geometry::RobotModel
   run.script = sim::script_pick_place(run.scene.problem, run.scene.object, run.scene.goal_region, run.scene.arm,
                                       robot, options);
   if (!run.script.ok) return run;
-  sim::RunOptions ro;
-  ro.execution.weld_grasps = weld;
   sim::PlanRunner runner(run.scene.problem, ro);
   std::unique_ptr<render::FrameRecorder> recorder;
   if (recording) {
@@ -168,21 +184,21 @@ PickPlaceRun run_pick_place(uint64_t seed, bool weld, const geometry::RobotModel
 void register_pick_place(CLI::App& app, CommandContext& ctx) {
   struct Args {
     uint64_t seed = 1;
-    bool weld = false;
+    PhysicsFlags physics;
     std::string plan_out, problem_out, verdict;
     RecordingFlags rec;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("pick-place", "scripted pick-and-place of one box, executed in MuJoCo");
   cmd->add_option("--seed", args->seed, "object pose seed (default 1)");
-  cmd->add_flag("--weld", args->weld, "weld grasps instead of friction (diagnosis)");
+  args->physics.add_to(cmd);
   cmd->add_option("--plan-out", args->plan_out, "write the hybrid plan (JSON)");
   cmd->add_option("--problem-out", args->problem_out, "write the problem (YAML)");
   cmd->add_option("--verdict", args->verdict, "also write the verdict JSON to this file");
   args->rec.add_to(cmd);
   cmd->callback([args, &ctx]() {
     const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::RobotModel::default_urdf_path());
-    PickPlaceRun run = run_pick_place(args->seed, args->weld, robot, &args->rec);
+    PickPlaceRun run = run_pick_place(args->seed, args->physics.options(), robot, &args->rec);
     if (!args->problem_out.empty()) {
       std::ofstream out(args->problem_out);
       if (!out) throw InputError(SourceLocation{args->problem_out, 0, 0}, "cannot write problem file");
@@ -229,24 +245,25 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   struct PickArgs {
     int seeds = 20;
     uint64_t first = 1;
-    bool weld = false;
+    PhysicsFlags physics;
     std::string out;
   };
   auto pa = std::make_shared<PickArgs>();
   CLI::App* pick = bench->add_subcommand("pick-place", "scripted pick-and-place over seeded object poses");
   pick->add_option("--seeds", pa->seeds, "how many seeds (default 20)");
   pick->add_option("--first", pa->first, "first seed (default 1)");
-  pick->add_flag("--weld", pa->weld, "weld grasps instead of friction");
+  pa->physics.add_to(pick);
   pick->add_option("--out", pa->out, "also write the results JSON here");
   pick->callback([pa, &ctx]() {
     const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::RobotModel::default_urdf_path());
     nlohmann::json runs = nlohmann::json::array();
+    const sim::RunOptions ro = pa->physics.options();
     int successes = 0;
     double sim_time = 0, cpu_time = 0;
     for (int k = 0; k < pa->seeds; ++k) {
       const uint64_t seed = pa->first + k;
       Stopwatch watch;
-      PickPlaceRun run = run_pick_place(seed, pa->weld, robot, nullptr);
+      PickPlaceRun run = run_pick_place(seed, ro, robot, nullptr);
       const double cpu = watch.cpu();
       const bool ok = run.script.ok && run.verdict.success();
       successes += ok;
@@ -265,7 +282,8 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
       runs.push_back(r);
     }
     nlohmann::json j = {{"benchmark", "pick-place"},
-                        {"grasps", pa->weld ? "weld" : "friction"},
+                        {"grasps", pa->physics.weld ? "weld" : "friction"},
+                        {"timestep", pa->physics.timestep},
                         {"seeds", pa->seeds},
                         {"successes", successes},
                         {"success_rate", pa->seeds ? static_cast<double>(successes) / pa->seeds : 0.0},
@@ -280,6 +298,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     int objects = 40;
     uint64_t seed = 0;
     double seconds = 10;
+    double timestep = 0.002;
     int frames = 100;
     std::string out;
   };
@@ -288,6 +307,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   simb->add_option("--objects", sa->objects, "clutter objects around the target (default 40)");
   simb->add_option("--seed", sa->seed, "clutter seed (default 0)");
   simb->add_option("--seconds", sa->seconds, "simulated seconds (default 10)");
+  simb->add_option("--timestep", sa->timestep, "physics timestep (default 0.002)");
   simb->add_option("--frames", sa->frames, "frames rendered at 640x480 (default 100)");
   simb->add_option("--out", sa->out, "also write the results JSON here");
   simb->callback([sa, &ctx]() {
@@ -298,6 +318,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     const scene::Problem problem = scene::generate_clutter(params).problem;
     sim::RunOptions ro;
     ro.execution.settle_time = sa->seconds;
+    ro.scene.timestep = sa->timestep;
     sim::PlanRunner runner(problem, ro);
     // The robot holds its start posture while every object rests on the table: contacts of the whole
     // scene are computed every step, the executor's controller runs as in a plan.

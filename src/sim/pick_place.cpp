@@ -189,9 +189,8 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
 
-  auto free_motion = [&](const ArmConfig& from, const ArmConfig& to, const std::string& held,
-                         bool via_home) -> std::optional<std::vector<ArmConfig>> {
-    if (o.motion_planner) return o.motion_planner(arm, from, to, held);
+  auto free_motion = [&](const ArmConfig& from, const ArmConfig& to, bool via_home) -> std::optional<std::vector<ArmConfig>> {
+    if (o.motion_planner) return o.motion_planner->plan(arm, from, to);
     if (via_home) return std::vector<ArmConfig>{from, q_home, to};
     return std::vector<ArmConfig>{from, to};
   };
@@ -214,11 +213,17 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
     if (!descend) continue;
     auto retreat = cartesian_line(ik, descend->back(), place_tcp, retreat_tcp, o.cartesian_step, o.seed + 500);
     if (!retreat) continue;
-    auto to_pre = free_motion(q_start, c.pre, "", true);
+    auto to_pre = free_motion(q_start, c.pre, true);
     if (!to_pre) continue;
-    auto transfer = free_motion(lift->back(), *above_place, object_name, false);
+    std::optional<std::vector<ArmConfig>> transfer;
+    if (o.motion_planner)
+      transfer = o.motion_planner->plan_holding(arm, lift->back(), *above_place, object_name,
+                                                c.grasp.object_T_tcp.inverse());
+    else
+      transfer = std::vector<ArmConfig>{lift->back(), *above_place};
     if (!transfer) continue;
-    auto home = free_motion(retreat->back(), q_home, "", false);
+    if (o.motion_planner) o.motion_planner->object_placed(object_name, place);
+    auto home = free_motion(retreat->back(), q_home, false);
     if (!home) continue;
 
     HybridPlan& plan = out.plan;

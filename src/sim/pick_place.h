@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,10 +26,22 @@ struct PickPlaceScene {
 // the table is the robot model's.
 PickPlaceScene make_pick_place_scene(uint64_t seed);
 
-// Plans the free (not Cartesian) motions between two configurations of one arm; returns the waypoints
-// from start to goal, or nullopt when it finds none. `held` names the object the arm carries ("" if none).
-using JointMotionPlanner = std::function<std::optional<std::vector<geometry::ArmConfig>>(
-    geometry::Arm arm, const geometry::ArmConfig& start, const geometry::ArmConfig& goal, const std::string& held)>;
+// Plans the free (not Cartesian) motions of the script between two configurations of one arm: waypoints
+// from start to goal, or nullopt when there is none. The script tells it when an object is put down, so
+// later motions avoid it where it now stands.
+class FreeMotionPlanner {
+ public:
+  virtual ~FreeMotionPlanner() = default;
+  virtual std::optional<std::vector<geometry::ArmConfig>> plan(geometry::Arm arm, const geometry::ArmConfig& start,
+                                                               const geometry::ArmConfig& goal) = 0;
+  // The arm carries `object`, held at tcp_T_object.
+  virtual std::optional<std::vector<geometry::ArmConfig>> plan_holding(geometry::Arm arm,
+                                                                       const geometry::ArmConfig& start,
+                                                                       const geometry::ArmConfig& goal,
+                                                                       const std::string& object,
+                                                                       const geometry::Pose& tcp_T_object) = 0;
+  virtual void object_placed(const std::string& object, const geometry::Pose& world_T_object) = 0;
+};
 
 struct PickPlaceOptions {
   uint64_t seed = 0;            // IK restarts (and the motion planner, through the callback)
@@ -39,9 +50,9 @@ struct PickPlaceOptions {
   double free_joint_speed = 0.8;  // rad/s for free motions
   double slow_joint_speed = 0.35; // rad/s for approach, lift, place and retreat
   double place_clearance = 0.003; // m above the surface where the object is released
-  // Free motions (start -> pre-grasp, lift -> pre-place). Null: a straight line in joint space through the
-  // home posture (scaffolding; fine on an empty table).
-  JointMotionPlanner motion_planner;
+  // Free motions (start -> pre-grasp, lift -> pre-place, retreat -> home); borrowed. Null: straight lines
+  // in joint space (start -> pre-grasp through the home posture), fine on an empty table.
+  FreeMotionPlanner* motion_planner = nullptr;
 };
 
 struct PickPlaceScript {

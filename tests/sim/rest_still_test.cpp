@@ -1,5 +1,6 @@
 // Scenes compile and stand still: with the robot holding its start posture, no object drifts more than
-// 1 mm in 1 s of simulated time, for the paper's cluttered tables (N = 15..40, 5 seeds) and a tray scene.
+// 1 mm in 1 s of simulated time, for the paper's cluttered tables (N = 15..40, 5 seeds), its Fig. 1
+// tray/shelf scene and a stack in a tray.
 #include <gtest/gtest.h>
 
 #include "scene/clutter.h"
@@ -42,6 +43,11 @@ TEST_P(ClutterRestsStill, FiveSeeds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(N, ClutterRestsStill, ::testing::Values(15, 20, 25, 30, 35, 40));
+
+TEST(SceneRestsStill, PaperFigure1TrayShelfScene) {
+  const std::string path = std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml";
+  EXPECT_LT(worst_drift(scene::load_problem_file(path), 1.0), 1e-3);
+}
 
 TEST(SceneRestsStill, TrayStackAndCylinder) {
   const scene::Table t = table_of_robot_model();
