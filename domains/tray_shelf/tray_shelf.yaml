@@ -48,8 +48,8 @@ regions:
   - {name: table_right, on: table, center: [0.34, -0.40], size: [0.14, 0.16]}
 
 reachability:
-  left:  [{name: acc_l, center: [0.55, 0.42], size: [0.22, 0.16]}]
-  right: [{name: acc_r, center: [0.505, -0.40], size: [0.14, 0.16]}]
+  left:  [{name: acc_l, center: [0.50, 0.42], size: [0.06, 0.10]}]    # the tray's surface (shelf 2: see the tests)
+  right: [{name: acc_r, center: [0.50, -0.40], size: [0.08, 0.10]}]   # where A, B, H, I stand
   both:  [{name: acc_m, center: [0.40, 0.0], size: [0.05, 0.05]}]
 
 movable:

@@ -169,8 +169,15 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
   if (!cg) throw InputError("clutter: the target has no side grasp");
   UprightSolid corridor = side_grasp_hand_solid(p.movable[0].pose, *cg, params.corridor_length);
   corridor.half.y() = std::max(corridor.half.y(), params.corridor_half_width);
-  for (const MovableObject& b : ring)
-    if (footprints_overlap(corridor, solid_of(b), 0.0)) scene.corridor_ring.push_back(b.name);
+  // Ring blockers in the corridor or near the corridor grasp's fingers must be moved to free that grasp.
+  constexpr double kFingerMargin = 0.006;
+  const auto fingers = side_grasp_finger_solids(p.movable[0].pose, *cg, kFingerMargin);
+  for (const MovableObject& b : ring) {
+    const UprightSolid sb = solid_of(b);
+    if (footprints_overlap(corridor, sb, 0.0) || footprints_overlap(fingers[0], sb, 0.0) ||
+        footprints_overlap(fingers[1], sb, 0.0))
+      scene.corridor_ring.push_back(b.name);
+  }
 
   // Everything placed so far, inflated later by min_gap when testing a new object.
   std::vector<UprightSolid> placed;
@@ -223,6 +230,28 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
 }
 
 }  // namespace
+
+std::array<UprightSolid, 2> side_grasp_finger_solids(const Pose& world_T_object, const Grasp& grasp, double margin,
+                                                     const GripperGeometry& g) {
+  const Pose tcp = world_T_object * grasp.object_T_tcp;
+  const Eigen::Vector3d closing = tcp.linear().col(0), approach = tcp.linear().col(2);
+  // Along the approach the fingers span flange z finger_start .. finger_end, i.e. tcp z from
+  // finger_start - tcp_offset to finger_end - tcp_offset.
+  const double near = g.finger_start - g.tcp_offset, far = g.finger_end - g.tcp_offset;
+  std::array<UprightSolid, 2> fingers;
+  for (int k = 0; k < 2; ++k) {
+    const double side = k == 0 ? -1.0 : 1.0;
+    UprightSolid& s = fingers[k];
+    const Eigen::Vector3d c = tcp.translation() + closing * side * (grasp.opening + 0.5 * g.finger_thickness) +
+                              approach * (0.5 * (near + far));
+    s.center = c.head<2>();
+    s.yaw = std::atan2(approach.y(), approach.x());
+    s.half = Eigen::Vector2d(0.5 * (far - near) + margin, 0.5 * g.finger_thickness + margin);
+    s.z_min = tcp.translation().z() - g.finger_half_width - margin;
+    s.z_max = tcp.translation().z() + g.finger_half_width + margin;
+  }
+  return fingers;
+}
 
 ClutterScene generate_clutter(const ClutterParams& params) {
   if (params.objects < 1 || params.objects > 60)

@@ -14,6 +14,7 @@
 // Deterministic in the seed (scene/random.h).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -56,7 +57,8 @@ struct ClutterScene {
   Problem problem;
   std::string target;                     // "red"
   std::vector<std::string> ring;          // the blockers around the target
-  std::vector<std::string> corridor_ring; // ring blockers inside the corridor: moving these frees a grasp
+  std::vector<std::string> corridor_ring; // ring blockers in the corridor or in the corridor grasp's
+                                          // fingers' way: moving these frees a grasp
   std::vector<std::string> left_only;     // placed for the left arm only (far left)
   std::vector<std::string> right_only;    // placed for the right arm only (far right)
 };
@@ -76,5 +78,8 @@ std::string check_clutter_construction(const ClutterScene& scene, const GripperG
 // standing at world_T_object, extended backwards along the approach by `extra_back` (the hand's path).
 UprightSolid side_grasp_hand_solid(const Pose& world_T_object, const Grasp& grasp, double extra_back,
                                    const GripperGeometry& gripper = {});
+// The two fingers, open at the grasp's opening, for a side grasp, grown by `margin` on every side.
+std::array<UprightSolid, 2> side_grasp_finger_solids(const Pose& world_T_object, const Grasp& grasp, double margin,
+                                                     const GripperGeometry& gripper = {});
 
 }  // namespace htamp::scene

@@ -29,6 +29,9 @@ struct GripperGeometry {
   double body_length = 0.0931;        // gripper body from the flange along z
   double body_half_width = 0.0416;    // gripper body half extent along the closing direction (flange x)
   double body_half_height = 0.0345;   // gripper body half extent across the fingers' plane (flange y)
+  double finger_start = 0.0837;       // fingers span flange z from here ...
+  double finger_end = 0.1359;         // ... to the fingertips
+  double finger_thickness = 0.0109;   // along the closing direction
   double finger_half_width = 0.0106;  // fingers' half extent across the fingers' plane
   double clearance = 0.006;           // wanted gap between the gripper body and the support surface
   double pregrasp_distance = 0.06;    // back-off along -approach for the pre-grasp
