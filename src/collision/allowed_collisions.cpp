@@ -5,6 +5,7 @@
 #include <random>
 
 #include "collision/collision_world.h"
+#include "geometry/yumi_constants.h"
 
 namespace htamp::collision {
 
@@ -22,7 +23,16 @@ int find_root(std::vector<int>& parent, int x) {
 
 }  // namespace
 
-geometry::RobotState abb_home_state() {
+geometry::RobotState yumi_home_state() {
+  namespace yumi = geometry::yumi;
+  geometry::RobotState s;
+  s.q(Arm::Left) = Eigen::Map<const geometry::ArmConfig>(yumi::kHomeLeft.data());
+  s.q(Arm::Right) = Eigen::Map<const geometry::ArmConfig>(yumi::kHomeRight.data());
+  s.gripper[0] = s.gripper[1] = yumi::kHomeGripper;
+  return s;
+}
+
+geometry::RobotState abb_folded_state() {
   constexpr double deg = 3.14159265358979323846 / 180.0;
   geometry::RobotState s;
   // Chain order ABB 1, 2, 7, 3, 4, 5, 6.
@@ -91,7 +101,7 @@ AllowedCollisions compute_allowed_collisions(const geometry::RobotModel& model,
   AllowedCollisions acm = *structural;
 
   std::vector<geometry::RobotState> references = options.reference_states;
-  if (references.empty()) references.push_back(abb_home_state());
+  if (references.empty()) references = {yumi_home_state(), abb_folded_state()};
   for (const geometry::RobotState& s : references) {
     world.set_robot_state(s);
     for (const auto& [a, b] : world.robot_contacts()) acm.allow(a, b);

@@ -4,7 +4,7 @@
 //   - links joined by a joint, or rigidly fixed to each other (through fixed joints), and their direct
 //     neighbours across one moving joint;
 //   - links of the same gripper (hand and fingers touch each other when the gripper closes);
-//   - pairs in contact at a reference state (the home configuration), where the model's primitives overlap;
+//   - pairs in contact at a reference state (the home postures), where the model's primitives overlap;
 //   - pairs in contact in nearly every random sample (overlapping by construction, whatever the joints do).
 // Everything else (arm–arm, arm–body, and links of one arm two or more joints apart) is checked.
 #pragma once
@@ -35,9 +35,12 @@ class AllowedCollisions {
   std::vector<uint8_t> bits_;
 };
 
-// ABB's folded home posture, both hands tucked in front of the body, grippers open: axes 1..7 =
-// 0, -130, 30, 0, 40, 0, +-135 degrees (the same as scene::RobotStart's default).
-geometry::RobotState abb_home_state();
+// The model's home (keyframe "home" of mjcf/yumi.xml, geometry/yumi_constants.h): both grippers pointing down
+// over the table, fingers at kHomeGripper.
+geometry::RobotState yumi_home_state();
+// ABB's folded posture, hands tucked in front of the body, grippers open: axes 1..7 = 0, -130, 30, 0, 40, 0,
+// +-135 degrees (scene::RobotStart's default start).
+geometry::RobotState abb_folded_state();
 
 // The links an arm's gripper consists of: the flange link and everything below it (hand, fingers).
 std::vector<int> gripper_links(const geometry::RobotModel& model, geometry::Arm arm);
@@ -50,7 +53,8 @@ struct AllowedCollisionOptions {
   double always_fraction = 0.95;   // a pair colliding in at least this fraction of samples is allowed
   uint64_t seed = 1;
   double robot_padding = 0.0;      // must equal the CollisionWorld's padding the matrix is used with
-  // States whose contacts are accepted as by construction; empty means {abb_home_state()}.
+  // States whose contacts are accepted as by construction; empty means {yumi_home_state(), abb_folded_state()}.
+  // (In the folded posture the model's primitives of yumi_link_3_l and yumi_link_4_r touch the body.)
   std::vector<geometry::RobotState> reference_states;
 };
 

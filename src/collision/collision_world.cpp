@@ -74,6 +74,23 @@ bool bodies_collide(const Body& a, const Body& b) {
   return false;
 }
 
+// Closer than margin (or touching). Only shape pairs whose boxes come within the margin reach fcl::distance,
+// which also reports overlap (as a negative distance), so one call per pair decides.
+bool bodies_within(const Body& a, const Body& b, double margin) {
+  if (margin <= 0) return bodies_collide(a, b);
+  if (a.box.distance_lower_bound(b.box) >= margin) return false;
+  for (const ShapeInstance& sa : a.shapes) {
+    if (sa.box.distance_lower_bound(b.box) >= margin) continue;
+    for (const ShapeInstance& sb : b.shapes) {
+      if (sa.box.distance_lower_bound(sb.box) >= margin) continue;
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      if (fcl::distance(sa.geom.get(), sa.world, sb.geom.get(), sb.world, request, result) < margin) return true;
+    }
+  }
+  return false;
+}
+
 // Smallest distance between two bodies if below best (else best); 0 when they touch.
 double bodies_distance(const Body& a, const Body& b, double best) {
   if (a.box.distance_lower_bound(b.box) >= best) return best;
@@ -176,7 +193,8 @@ struct CollisionWorld::Impl {
     if (allowed->size() != static_cast<int>(m.links().size()))
       throw std::invalid_argument("CollisionWorld: allowed-collision matrix does not match the model's links");
     build_robot();
-    place_all_links();
+    place_body_links();
+    for (int arm = 0; arm < 2; ++arm) set_arm(arm, state.arm[arm], state.gripper[arm]);
   }
 
   void build_robot() {
@@ -218,23 +236,13 @@ struct CollisionWorld::Impl {
       for (int b : arm_entries[1]) add_pair(cross, a, b);
   }
 
-  void place_all_links() {
+  // Body links never move: placed once, from the whole-robot FK.
+  void place_body_links() {
     geometry::link_poses(*model, state, pose_scratch);
-    for (LinkEntry& e : links) e.body.place(pose_scratch[e.link]);
-    for (int arm = 0; arm < 2; ++arm) place_held(arm);
+    for (int index : body_entries) links[index].body.place(pose_scratch[links[index].link]);
   }
 
   Pose tcp(int arm) const { return kin[arm].tcp(state.arm[arm]); }
-
-  void place_held(int arm) {
-    if (held[arm].empty()) return;
-    const Pose world_T_tcp = tcp(arm);
-    for (ObjectId id : held[arm]) {
-      ObjectEntry& o = objects[id];
-      o.pose = world_T_tcp * o.tcp_T_object;
-      o.body.place(o.pose);
-    }
-  }
 
   void set_arm(int arm, const ArmConfig& q, double gripper) {
     state.arm[arm] = q;
@@ -291,11 +299,13 @@ struct CollisionWorld::Impl {
   // --- query pieces ---
 
   // The checked arm's links (and held objects) against the free objects and obstacles.
-  void arm_vs_env(int arm, bool with_held, Hits& hits) const {
+  void arm_vs_env(int arm, bool with_held, double margin, Hits& hits) const {
     Aabb arm_box;
     for (int index : arm_entries[arm]) arm_box.merge(links[index].body.box);
     if (with_held)
       for (ObjectId id : held[arm]) arm_box.merge(objects[id].body.box);
+    arm_box.lo.array() -= margin;
+    arm_box.hi.array() += margin;
     for (size_t k = 0; k < env_ids.size(); ++k) {
       if (!env_boxes[k].overlaps(arm_box)) continue;
       const ObjectId id = env_ids[k];
@@ -303,13 +313,13 @@ struct CollisionWorld::Impl {
       const ObjectEntry& o = objects[id];
       bool hit = false;
       for (int index : arm_entries[arm])
-        if (bodies_collide(links[index].body, o.body)) {
+        if (bodies_within(links[index].body, o.body, margin)) {
           hit = true;
           break;
         }
       if (!hit && with_held)
         for (ObjectId h : held[arm])
-          if (bodies_collide(objects[h].body, o.body)) {
+          if (bodies_within(objects[h].body, o.body, margin)) {
             hit = true;
             break;
           }
@@ -320,20 +330,21 @@ struct CollisionWorld::Impl {
     }
   }
 
-  void pairs_check(const std::vector<std::pair<int, int>>& pairs, Hits& hits) const {
+  void pairs_check(const std::vector<std::pair<int, int>>& pairs, double margin, Hits& hits) const {
     for (const auto& [a, b] : pairs)
-      if (bodies_collide(links[a].body, links[b].body)) {
+      if (bodies_within(links[a].body, links[b].body, margin)) {
         hits.robot(links[a].link, links[b].link);
         return;  // one robot pair is all a report keeps
       }
   }
 
-  // A held object against every robot link except its own gripper.
-  bool held_vs_robot(ObjectId id, int holder_arm, int& link_hit) const {
+  // A held object against every robot link except its own gripper (the other arm's links with the margin).
+  bool held_vs_robot(ObjectId id, int holder_arm, double margin, int& link_hit) const {
     const Body& b = objects[id].body;
     for (const LinkEntry& e : links) {
       if (e.arm == holder_arm && e.gripper) continue;
-      if (bodies_collide(b, e.body)) {
+      const bool other_arm = e.arm >= 0 && e.arm != holder_arm;
+      if (bodies_within(b, e.body, other_arm ? margin : 0.0)) {
         link_hit = e.link;
         return true;
       }
@@ -346,19 +357,21 @@ struct CollisionWorld::Impl {
     const bool checked[2] = {q.arm[0], q.arm[1]};
     if (q.environment)
       for (int arm = 0; arm < 2 && !hits.done(); ++arm)
-        if (checked[arm]) arm_vs_env(arm, q.held, hits);
-    if (q.robot && !hits.done()) robot_vs_robot(checked, q.held, hits);
+        if (checked[arm]) arm_vs_env(arm, q.held, q.margin, hits);
+    if (q.robot && !hits.done()) robot_vs_robot(checked, q.held, q.margin, hits);
     return hits.finish();
   }
 
-  void robot_vs_robot(const bool checked[2], bool with_held, Hits& hits) const {
+  // The margin applies between the arms only: within an arm and against the body some pairs sit closer than
+  // any useful margin by construction (the wrist and the gripper at home are 1 mm apart).
+  void robot_vs_robot(const bool checked[2], bool with_held, double margin, Hits& hits) const {
     for (int arm = 0; arm < 2; ++arm) {
       if (!checked[arm]) continue;
-      pairs_check(intra[arm], hits);
+      pairs_check(intra[arm], 0.0, hits);
       if (hits.report.robot) return;
     }
     if (checked[0] || checked[1]) {
-      pairs_check(cross, hits);
+      pairs_check(cross, margin, hits);
       if (hits.report.robot) return;
     }
     for (int arm = 0; arm < 2; ++arm) {
@@ -368,12 +381,12 @@ struct CollisionWorld::Impl {
       if (with_held)
         for (ObjectId id : held[arm]) {
           int link = -1;
-          if (held_vs_robot(id, arm, link)) {
+          if (held_vs_robot(id, arm, margin, link)) {
             hits.robot(-1, link);
             return;
           }
           for (ObjectId o : held[other])
-            if (bodies_collide(objects[id].body, objects[o].body)) {
+            if (bodies_within(objects[id].body, objects[o].body, margin)) {
               hits.robot(-1, -1);
               return;
             }
@@ -382,7 +395,7 @@ struct CollisionWorld::Impl {
       if (!checked[other])
         for (ObjectId o : held[other])
           for (int index : arm_entries[arm])
-            if (bodies_collide(links[index].body, objects[o].body)) {
+            if (bodies_within(links[index].body, objects[o].body, margin)) {
               hits.robot(links[index].link, -1);
               return;
             }
@@ -410,12 +423,13 @@ struct CollisionWorld::Impl {
       }
     if (with_robot) {
       int link = -1;
-      if (held_vs_robot(id, o.holder, link)) hits.robot(-1, link);
+      if (held_vs_robot(id, o.holder, 0.0, link)) hits.robot(-1, link);
     }
     return hits.finish();
   }
 
-  // Distance counterpart of check_robot: the same pairs, fcl::distance instead of fcl::collide.
+  // Distance over the pairs RobotQuery::margin applies to: the checked parts against obstacles, free objects
+  // and the other arm (with what it holds).
   double min_distance(const RobotQuery& q, double best) const {
     const bool checked[2] = {q.arm[0], q.arm[1]};
     auto vs_env = [&](const Body& mine) {
@@ -435,11 +449,9 @@ struct CollisionWorld::Impl {
           vs_env(objects[id].body);
           if (!q.robot) continue;
           for (const LinkEntry& e : links)
-            if (!(e.arm == arm && e.gripper)) best = bodies_distance(objects[id].body, e.body, best);
+            if (e.arm == other) best = bodies_distance(objects[id].body, e.body, best);
           for (ObjectId o : held[other]) best = bodies_distance(objects[id].body, objects[o].body, best);
         }
-      if (q.robot)
-        for (const auto& [a, b] : intra[arm]) best = bodies_distance(links[a].body, links[b].body, best);
     }
     if (q.robot && (checked[0] || checked[1]))
       for (const auto& [a, b] : cross) best = bodies_distance(links[a].body, links[b].body, best);
@@ -462,8 +474,8 @@ const geometry::RobotModel& CollisionWorld::model() const { return *impl_->model
 const AllowedCollisions& CollisionWorld::allowed_collisions() const { return *impl_->allowed; }
 
 void CollisionWorld::set_robot_state(const geometry::RobotState& state) {
-  impl_->state = state;
-  impl_->place_all_links();
+  // Per-arm FK (ArmKinematics) is several times cheaper than whole-robot link_poses, and the body is fixed.
+  for (int arm = 0; arm < 2; ++arm) impl_->set_arm(arm, state.arm[arm], state.gripper[arm]);
 }
 
 void CollisionWorld::set_arm(Arm arm, const ArmConfig& q, double gripper_opening) {
@@ -584,9 +596,10 @@ std::vector<ObjectId> CollisionWorld::held_objects(Arm arm) const { return impl_
 
 CollisionReport CollisionWorld::check_robot(const RobotQuery& query) const { return impl_->check_robot(query); }
 
-CollisionReport CollisionWorld::check_arm(Arm arm, QueryMode mode, bool with_held) const {
+CollisionReport CollisionWorld::check_arm(Arm arm, QueryMode mode, bool with_held, double margin) const {
   RobotQuery q = RobotQuery::only_arm(arm, mode);
   q.held = with_held;
+  q.margin = margin;
   return impl_->check_robot(q);
 }
 

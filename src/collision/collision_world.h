@@ -40,6 +40,10 @@ struct RobotQuery {
   bool arm[2] = {true, true};  // check these arms' links (indexed by geometry::arm_index)
   bool robot = true;           // against the rest of the robot (other arm, body, own non-adjacent links)
   bool environment = true;     // against obstacles and free movable objects
+  // Checked parts (and what they hold) closer than this to an obstacle, a free object or the other arm count
+  // as colliding: a clearance for discretely checked motions. Pairs within one arm and against the body are
+  // plain contact checks (some sit closer than any margin by construction). 0: contact only (cheapest).
+  double margin = 0.0;
   bool held = true;            // also check the objects the checked arms hold (against everything but their
                                // own gripper); false: "regardless of any attached object" (reachability)
   QueryMode mode = QueryMode::FirstHit;
@@ -108,7 +112,8 @@ class CollisionWorld {
   CollisionReport check_robot(const RobotQuery& query = {}) const;
   bool robot_in_collision(const RobotQuery& query = {}) const { return check_robot(query).collision; }
   // One arm at its current configuration against the world and the rest of the robot (IK acceptance).
-  CollisionReport check_arm(geometry::Arm arm, QueryMode mode = QueryMode::FirstHit, bool with_held = true) const;
+  CollisionReport check_arm(geometry::Arm arm, QueryMode mode = QueryMode::FirstHit, bool with_held = true,
+                            double margin = 0.0) const;
 
   // An object at its current pose against the other objects and obstacles (and, if with_robot, the robot,
   // except the gripper holding it). A held object is checked where the gripper holds it.
@@ -117,9 +122,10 @@ class CollisionWorld {
   CollisionReport check_object_at(ObjectId id, const geometry::Pose& world_T_object,
                                   QueryMode mode = QueryMode::AllObjects, bool with_robot = false);
 
-  // Smallest distance between the parts a robot query selects and what they are checked against,
-  // capped at max_distance (returned when nothing is closer); 0 when in collision. Uses fcl::distance on
-  // pairs whose boxes are closer than the best so far.
+  // Clearance: the smallest distance between the parts a robot query selects and the obstacles, free objects
+  // and the other arm (what it holds included) — the pairs RobotQuery::margin applies to; pairs within one
+  // arm and against the body are not measured. Capped at max_distance (returned when nothing is closer); 0
+  // when touching. Uses fcl::distance on pairs whose boxes are closer than the best so far.
   double min_distance(const RobotQuery& query, double max_distance = 0.1) const;
 
   // Names for HTAMP's feedback: colliding movable objects first, then obstacles (ascending ids within each).

@@ -1,5 +1,5 @@
 // The allowed-collision matrix computed from the model: joint neighbours and gripper parts are allowed,
-// links that can really meet are checked, and the home posture is collision-free under it.
+// links that can really meet are checked, and the home postures are collision-free under it.
 #include "yumi_fixture.h"
 
 namespace htamp::collision::testing {
@@ -46,9 +46,13 @@ TEST_F(AllowedCollisionsTest, DeterministicInTheSeed) {
     for (int k = 0; k < a.size(); ++k) EXPECT_EQ(a.allowed(i, k), b.allowed(i, k));
 }
 
-TEST_F(AllowedCollisionsTest, HomeIsFreeAndNoPairIsInContactThere) {
+TEST_F(AllowedCollisionsTest, HomePosturesAreFree) {
   CollisionWorld w = make_world();
   EXPECT_TRUE(w.robot_contacts().empty());
+  EXPECT_FALSE(w.robot_in_collision());
+  w.set_robot_state(yumi_home_state());
+  EXPECT_TRUE(w.robot_contacts().empty());
+  EXPECT_FALSE(w.robot_in_collision());
 }
 
 }  // namespace

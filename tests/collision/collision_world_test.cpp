@@ -24,7 +24,7 @@ TEST_F(CollisionWorldTest, ArmAgainstTable) {
   CollisionWorld w = make_world();
   add_table(w);
   w.set_arm(Arm::Left, left_below_table());
-  ASSERT_LT(w.tcp_pose(Arm::Left).translation().z(), -0.02);
+  ASSERT_LT(w.tcp_pose(Arm::Left).translation().z(), kTop - 0.02);
   const CollisionReport r = w.check_robot(RobotQuery::whole_robot(QueryMode::AllObjects));
   EXPECT_TRUE(r.collision);
   EXPECT_FALSE(r.robot);
@@ -66,7 +66,7 @@ TEST_F(CollisionWorldTest, ArmAgainstObjectAndItsMoves) {
   EXPECT_EQ(r.movable, std::vector<ObjectId>{cup});
   EXPECT_TRUE(r.obstacles.empty());
 
-  w.set_object_pose(cup, at(0.3, -0.4, 0.05));  // away on the table
+  w.set_object_pose(cup, at(0.3, -0.4, kTop + 0.05));  // away on the table
   EXPECT_FALSE(w.check_arm(Arm::Left).collision);
   w.set_object_pose(cup, tcp);
   EXPECT_TRUE(w.check_arm(Arm::Left).collision);
@@ -92,7 +92,7 @@ TEST_F(CollisionWorldTest, AllObjectsListsMovableFirst) {
   // Wider than the open fingers' 5 cm gap, so both touch the fingers.
   w.add_object("b", ObjectKind::Movable, box(0.07, 0.07, 0.02), tcp);
   w.add_object("a", ObjectKind::Movable, box(0.08, 0.08, 0.01), tcp);
-  w.add_object("far", ObjectKind::Movable, box(0.02, 0.02, 0.02), at(0.3, -0.4, 0.05));
+  w.add_object("far", ObjectKind::Movable, box(0.02, 0.02, 0.02), at(0.3, -0.4, kTop + 0.05));
   const CollisionReport all = w.check_arm(Arm::Left, QueryMode::AllObjects);
   EXPECT_EQ(w.names(all), (Names{"b", "a", "post"}));  // movable by id, then obstacles
   const CollisionReport first = w.check_arm(Arm::Left, QueryMode::FirstHit);
@@ -106,10 +106,10 @@ TEST_F(CollisionWorldTest, HeldObjectMovesWithTheGripperAndIsChecked) {
   w.set_arm(Arm::Left, left_above_table());
   const Pose tcp = w.tcp_pose(Arm::Left);
   ASSERT_LT(tcp.linear().col(2).z(), -0.9);  // pointing down
-  // A 20 cm bar between the fingers, reaching 15 cm below the TCP.
+  // A 16 cm bar between the fingers, from inside the hand to 11 cm below the TCP.
   Pose bar_pose = tcp;
-  bar_pose.translation() += tcp.linear().col(2) * 0.05;
-  const ObjectId bar = w.add_object("bar", ObjectKind::Movable, box(0.02, 0.02, 0.2), bar_pose);
+  bar_pose.translation() += tcp.linear().col(2) * 0.03;
+  const ObjectId bar = w.add_object("bar", ObjectKind::Movable, box(0.02, 0.02, 0.16), bar_pose);
   EXPECT_EQ(w.names(w.check_arm(Arm::Left, QueryMode::AllObjects)), Names{"bar"});  // in the fingers
 
   w.attach(bar, Arm::Left);
@@ -118,7 +118,7 @@ TEST_F(CollisionWorldTest, HeldObjectMovesWithTheGripperAndIsChecked) {
   EXPECT_FALSE(w.robot_in_collision());  // its own gripper is not a collision
 
   // Something under the bar's lower end, well below the fingers: the held bar hits it, the arm does not.
-  const Eigen::Vector3d low_end = tcp.translation() + tcp.linear().col(2) * 0.13;
+  const Eigen::Vector3d low_end = tcp.translation() + tcp.linear().col(2) * 0.10;
   const ObjectId box_below = w.add_object("block", ObjectKind::Movable, box(0.04, 0.04, 0.04),
                                           at(low_end.x(), low_end.y(), low_end.z()));
   EXPECT_EQ(w.names(w.check_arm(Arm::Left, QueryMode::AllObjects)), Names{"block"});
@@ -134,7 +134,7 @@ TEST_F(CollisionWorldTest, HeldObjectMovesWithTheGripperAndIsChecked) {
   EXPECT_TRUE(moved.isApprox(w.tcp_pose(Arm::Left) * (tcp.inverse() * bar_pose), 1e-9));
   EXPECT_FALSE(w.robot_in_collision());
 
-  // Released where it is: a free object again, now between the open fingers.
+  // Released where it is: a free object again, reaching into the hand.
   w.detach(bar);
   EXPECT_FALSE(w.holder(bar).has_value());
   EXPECT_EQ(w.names(w.check_arm(Arm::Left, QueryMode::AllObjects)), Names{"bar"});
@@ -163,18 +163,18 @@ TEST_F(CollisionWorldTest, ObjectPlacementQueries) {
   CollisionWorld w = make_world();
   add_table(w);
   // Resting on the table (touching its top) and touching each other is not a collision.
-  const ObjectId a = w.add_object("A", ObjectKind::Movable, box(0.04, 0.04, 0.1), at(0.45, 0.0, 0.05));
-  const ObjectId b = w.add_object("B", ObjectKind::Movable, box(0.04, 0.04, 0.1), at(0.45, 0.04, 0.05));
+  const ObjectId a = w.add_object("A", ObjectKind::Movable, box(0.04, 0.04, 0.1), at(0.45, 0.0, kTop + 0.05));
+  const ObjectId b = w.add_object("B", ObjectKind::Movable, box(0.04, 0.04, 0.1), at(0.45, 0.04, kTop + 0.05));
   EXPECT_FALSE(w.check_object(a).collision);
   EXPECT_FALSE(w.check_object(b).collision);
 
   // Hypothetical placements of B: overlapping A, sunk into the table, free elsewhere.
-  EXPECT_EQ(w.names(w.check_object_at(b, at(0.46, 0.01, 0.05))), Names{"A"});
-  EXPECT_EQ(w.names(w.check_object_at(b, at(0.60, 0.2, 0.03))), Names{"table"});
-  const CollisionReport both = w.check_object_at(b, at(0.45, 0.02, 0.03));
+  EXPECT_EQ(w.names(w.check_object_at(b, at(0.46, 0.01, kTop + 0.05))), Names{"A"});
+  EXPECT_EQ(w.names(w.check_object_at(b, at(0.60, 0.2, kTop + 0.03))), Names{"table"});
+  const CollisionReport both = w.check_object_at(b, at(0.45, 0.02, kTop + 0.03));
   EXPECT_EQ(w.names(both), (Names{"A", "table"}));
-  EXPECT_FALSE(w.check_object_at(b, at(0.60, 0.2, 0.05)).collision);
-  EXPECT_TRUE(w.object_pose(b).isApprox(at(0.45, 0.04, 0.05)));  // left where it was
+  EXPECT_FALSE(w.check_object_at(b, at(0.60, 0.2, kTop + 0.05)).collision);
+  EXPECT_TRUE(w.object_pose(b).isApprox(at(0.45, 0.04, kTop + 0.05)));  // left where it was
 
   // With the robot: a placement inside the left gripper.
   w.set_arm(Arm::Left, left_above_table());
@@ -201,7 +201,7 @@ TEST_F(CollisionWorldTest, MinimumDistanceAndPadding) {
   w.set_arm(Arm::Left, left_above_table());
   const Eigen::Vector3d tcp = w.tcp_pose(Arm::Left).translation();
   RobotQuery left = RobotQuery::only_arm(Arm::Left);
-  left.robot = false;  // against the world only (the model's wrist is within 1 mm of its gripper at home)
+  left.robot = false;  // against the world only
   const double clear = w.min_distance(left, 1.0);
   EXPECT_GT(clear, 0.0);
   // A small ball 10 cm below the TCP: the distance drops to it (the fingertips end about 2 cm below the TCP).
@@ -222,6 +222,13 @@ TEST_F(CollisionWorldTest, MinimumDistanceAndPadding) {
   w.set_object_pose(ball, at(tcp.x(), tcp.y(), tcp.z() - 0.1));
   EXPECT_EQ(w.min_distance(left, 0.01), 0.01);
 
+  // A query margin larger than the clearance turns it into a collision with that object; a smaller one not.
+  // (The clearance with the robot included also counts the other arm, which the margin applies to.)
+  const double d_all = w.min_distance(RobotQuery::only_arm(Arm::Left), 1.0);
+  EXPECT_LE(d_all, d);
+  EXPECT_FALSE(w.check_arm(Arm::Left, QueryMode::FirstHit, true, d_all - 0.002).collision);
+  EXPECT_EQ(w.names(w.check_arm(Arm::Left, QueryMode::AllObjects, true, d + 0.005)), Names{"ball"});
+
   // Padding the robot links by more than that distance turns it into a collision.
   CollisionWorld padded = make_world(d + 0.01);
   padded.set_arm(Arm::Left, left_above_table());
@@ -229,6 +236,21 @@ TEST_F(CollisionWorldTest, MinimumDistanceAndPadding) {
                     {geometry::PlacedShape{Shape{Shape::Kind::Sphere, {0.01, 0, 0}}, Pose::Identity()}},
                     at(tcp.x(), tcp.y(), tcp.z() - 0.1));
   EXPECT_EQ(padded.names(padded.check_arm(Arm::Left, QueryMode::AllObjects)), Names{"ball"});
+}
+
+TEST_F(CollisionWorldTest, MarginIsNotAppliedWithinAnArm) {
+  // At the model's home the wrist (yumi_link_5) is about 1 mm from its own gripper and the arms are far apart:
+  // a 5 mm margin still finds nothing, because it applies to objects and the other arm only.
+  CollisionWorld w = make_world();
+  w.set_robot_state(yumi_home_state());
+  EXPECT_GT(w.min_distance(RobotQuery::only_arm(Arm::Left), 1.0), 0.02);
+  EXPECT_FALSE(w.check_arm(Arm::Left, QueryMode::FirstHit, true, 0.005).collision);
+  EXPECT_FALSE(w.check_robot([] {
+                  RobotQuery q;
+                  q.margin = 0.005;
+                  return q;
+                }())
+                   .collision);
 }
 
 TEST_F(CollisionWorldTest, BadInputIsRejected) {

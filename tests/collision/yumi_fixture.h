@@ -24,19 +24,19 @@ inline ArmConfig config(double a, double b, double c, double d, double e, double
   return q;
 }
 
-// Left TCP about (0.457, 0.099, -0.033): below the table top (z = 0), nothing else touching.
+// Left TCP about (0.340, 0.189, 0.067), pointing down into the table (top at z = 0.1); nothing else touching.
 inline ArmConfig left_below_table() {
-  return config(-2.3408, -1.52859, -0.696224, -1.7543, 0.197301, -0.157478, 2.77218);
+  return config(-1.33841, -2.13364, 1.3656, 0.455623, 3.22517, 1.22198, 3.22644);
 }
-// Left TCP about (0.407, 0.160, 0.189), pointing down, clear of everything.
+// Left TCP about (0.341, 0.183, 0.241), pointing down, clear of everything.
 inline ArmConfig left_above_table() {
-  return config(0.583319, 0.161621, 0.222363, 0.369273, -1.98417, 0.0275776, -1.47798);
+  return config(-0.495496, -0.341224, 1.39464, 0.91061, 3.29667, 0.560841, -3.62398);
 }
-// Left TCP about (0.368, 0.436, 0.185), another clear pose above the table.
+// Left TCP about (0.436, 0.095, 0.243), another clear pose above the table.
 inline ArmConfig left_above_table_2() {
-  return config(-0.926462, -0.782989, 1.90046, -0.0617105, -2.30519, -0.129231, -2.61381);
+  return config(-0.403262, 0.0900372, 0.78831, 0.391149, 1.31496, 0.71768, -3.17155);
 }
-// Left upper arm (yumi_link_3_l) inside the right arm's yumi_link_1_r while the right arm is at home.
+// Left upper arm (yumi_link_3_l) inside the right arm's yumi_link_1_r while the right arm is folded.
 inline ArmConfig left_into_right_shoulder() {
   return config(2.35688, -1.66524, 1.28167, 0.528732, 0.97371, 0.0318113, -1.53055);
 }
@@ -62,18 +62,19 @@ class YumiTest : public ::testing::Test {
       allowed_ = std::make_shared<AllowedCollisions>(compute_allowed_collisions(*model_));
     }
   }
-  // The robot at ABB's home, no objects.
+  // The robot in ABB's folded posture (the configurations below were picked with it), no objects.
   CollisionWorld make_world(double padding = 0.0) const {
     CollisionWorldOptions o;
     o.robot_padding = padding;
     o.allowed = padding == 0.0 ? allowed_ : nullptr;
     CollisionWorld w(*model_, o);
-    w.set_robot_state(abb_home_state());
+    w.set_robot_state(abb_folded_state());
     return w;
   }
-  // The scene layer's table: top at z = 0, centre (0.45, 0), 0.7 x 1.2 x 0.05 m.
+  // The table of mjcf/yumi.xml: top at z = 0.1, x 0.16 .. 0.76, y -0.5 .. 0.5.
+  static constexpr double kTop = 0.1;
   static ObjectId add_table(CollisionWorld& w) {
-    return w.add_object("table", ObjectKind::Obstacle, box(0.7, 1.2, 0.05), at(0.45, 0, -0.025));
+    return w.add_object("table", ObjectKind::Obstacle, box(0.6, 1.0, 0.1), at(0.46, 0, 0.05));
   }
   const geometry::RobotModel& model() const { return *model_; }
   int link(const char* name) const { return model_->link_index(name); }
