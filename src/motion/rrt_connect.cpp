@@ -1,0 +1,56 @@
+#include "motion/rrt_connect.h"
+
+#include <chrono>
+#include <memory>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "motion/seeded_state_sampler.h"
+
+namespace htamp::motion {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+RrtConnectResult plan_rrt_connect(const ob::SpaceInformationPtr& si, const std::vector<double>& start,
+                                  const std::vector<double>& goal, const RrtConnectParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RrtConnectResult out;
+  const ob::StateSpacePtr& space = si->getStateSpace();
+  space->setStateSamplerAllocator(seeded_sampler_allocator(params.seed));
+
+  ob::ScopedState<> s(space), g(space);
+  for (size_t i = 0; i < start.size(); ++i) s[i] = start[i];
+  for (size_t i = 0; i < goal.size(); ++i) g[i] = goal[i];
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(s, g);
+
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  if (params.range > 0) planner->setRange(params.range);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(params.time_budget));
+  out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+  if (out.solved) {
+    auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    const unsigned dim = space->getDimension();
+    for (const ob::State* st : path.getStates()) {
+      const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
+      out.path.emplace_back(v, v + dim);
+    }
+  }
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+  out.tree_states = data.numVertices();
+  // Restore the default sampler so the space does not keep a reference to this query's generator.
+  space->clearStateSamplerAllocator();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace htamp::motion
