@@ -10,6 +10,7 @@ namespace htamp::cli {
 void register_pddl_commands(CLI::App&, CommandContext&);
 void register_scene_commands(CLI::App& app, CommandContext& ctx);
 void register_sim_commands(CLI::App&, CommandContext&);
+void register_motion_commands(CLI::App&, CommandContext&);
 void register_geometry_commands(CLI::App&, CommandContext&);
 }  // namespace htamp::cli
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   CommandContext ctx;
   // REGISTER-COMMANDS (each layer adds one call here)
   register_geometry_commands(app, ctx);
+  register_motion_commands(app, ctx);
   register_pddl_commands(app, ctx);
   register_scene_commands(app, ctx);
   register_sim_commands(app, ctx);
