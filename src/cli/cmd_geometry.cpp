@@ -194,17 +194,6 @@ void run_bench_ik(const BenchIkArgs& a, CommandContext& ctx) {
   ctx.exit_code = solved >= 0.99 * a.count ? kOk : kNegative;  // the acceptance bar: 99 %
 }
 
-CLI::App* bench_command(CLI::App& app) {
-  // Several layers add "bench <what>"; whoever registers first creates the parent.
-  try {
-    return app.get_subcommand("bench");
-  } catch (const CLI::OptionNotFound&) {
-    CLI::App* b = app.add_subcommand("bench", "Benchmarks");
-    b->require_subcommand(1);
-    return b;
-  }
-}
-
 }  // namespace
 
 void register_geometry_commands(CLI::App& app, CommandContext& ctx) {

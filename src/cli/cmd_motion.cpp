@@ -402,16 +402,6 @@ void run_bench_motion(const BenchMotionArgs& args, CommandContext& ctx) {
   ctx.exit_code = solved == run ? kOk : kNegative;
 }
 
-CLI::App* bench_command(CLI::App& app) {
-  try {
-    return app.get_subcommand("bench");
-  } catch (const CLI::OptionNotFound&) {
-    CLI::App* b = app.add_subcommand("bench", "Benchmarks");
-    b->require_subcommand(1);
-    return b;
-  }
-}
-
 }  // namespace
 
 void register_motion_commands(CLI::App& app, CommandContext& ctx) {

@@ -16,4 +16,13 @@ struct CommandContext {
   int exit_code = kOk;
 };
 
+// The shared parent of every layer's "htamp bench <what>": whichever layer registers first creates it.
+inline CLI::App* bench_command(CLI::App& app) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    if (sub->get_name() == "bench") return sub;
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks (each prints its figures and can save them)");
+  bench->require_subcommand(1);
+  return bench;
+}
+
 }  // namespace htamp::cli
