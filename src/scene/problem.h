@@ -22,20 +22,23 @@
 #include <vector>
 
 #include "core/error.h"
+#include "geometry/yumi_constants.h"
 
 namespace htamp::scene {
 
 using Pose = Eigen::Isometry3d;  // "a_T_b": pose of b in frame a
 using Rgba = std::array<float, 4>;
 
-// The support surface everything starts on. Its numbers come from the robot model (mjcf/yumi.xml's "table"
-// geom, mirrored in geometry/yumi_constants.h; tests/scene checks they agree) so the MuJoCo scene and the
-// planner agree; a problem file may only restate them.
+// The support surface everything starts on. The defaults are the robot model's table (mjcf/yumi.xml, via
+// geometry/yumi_constants.h) so the MuJoCo scene and the planner agree; a problem file may restate them.
 struct Table {
-  Eigen::Vector2d center = Eigen::Vector2d(0.46, 0.0);  // world x, y of the top's centre
-  Eigen::Vector2d size = Eigen::Vector2d(0.6, 1.0);     // full extent along world x, y
-  double top_z = 0.1;                                   // world height of the top surface
-  double thickness = 0.1;
+  Eigen::Vector2d center = Eigen::Vector2d(0.5 * (geometry::yumi::kTableMinX + geometry::yumi::kTableMaxX),
+                                           0.5 * (geometry::yumi::kTableMinY + geometry::yumi::kTableMaxY));
+  Eigen::Vector2d size = Eigen::Vector2d(geometry::yumi::kTableMaxX - geometry::yumi::kTableMinX,
+                                         geometry::yumi::kTableMaxY - geometry::yumi::kTableMinY);
+  double top_z = geometry::yumi::kTableTopZ;  // world height of the top surface
+  double thickness = geometry::yumi::kTableTopZ;  // the table stands on the floor (z = 0)
+  SourceLocation where;                            // where a problem file restated it (for messages)
 };
 
 enum class ShapeKind { Box, Cylinder };
@@ -146,10 +149,10 @@ struct Reachability {
 // The default is the model's "home" keyframe (mjcf/yumi.xml, geometry/yumi_constants.h): both hands above
 // the table, pointing down, clear of the objects.
 struct RobotStart {
-  std::array<double, 7> left{-0.4097, -0.7202, 0.8294, 0.8249, -1.4927, -0.7577, -1.0216};
-  std::array<double, 7> right{0.4075, -0.7209, -0.8301, 0.8248, 1.4920, -0.7591, 1.0218};
-  double gripper_left = 0.02;
-  double gripper_right = 0.02;
+  std::array<double, 7> left = geometry::yumi::kHomeLeft;
+  std::array<double, 7> right = geometry::yumi::kHomeRight;
+  double gripper_left = geometry::yumi::kHomeGripper;
+  double gripper_right = geometry::yumi::kHomeGripper;
 };
 
 // A goal literal, e.g. (on-region A tray), (on B A), (in-region C shelf2), (holding ?arm red).

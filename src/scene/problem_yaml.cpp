@@ -116,6 +116,7 @@ Pose upright_pose(double x, double y, double z, double yaw) {
 void read_table(const Reader& r, const YAML::Node& n, Table& t) {
   r.require_map(n, "table");
   r.check_keys(n, {"center", "size", "top_z", "thickness"}, "table");
+  t.where = r.at(n);
   if (n["center"]) { auto v = r.numbers(n["center"], "table center", 2, 2); t.center = {v[0], v[1]}; }
   if (n["size"]) {
     auto v = r.numbers(n["size"], "table size", 2, 2);
@@ -408,7 +409,9 @@ Problem parse_problem(const YAML::Node& root, const std::string& source) {
       const double top = support_top_at(p, g.support, g.pose.translation().x(), g.pose.translation().y());
       if (g.support != "table" && !p.find_fixed(g.support))
         r.fail(item["on"], "region '" + g.name + "' is on unknown support '" + g.support + "' (the table or a fixed object)");
-      if (std::isnan(top)) r.fail(item, "region '" + g.name + "' is not over its support '" + g.support + "'");
+      if (std::isnan(top))
+        r.fail(item, g.support == "table" ? "region '" + g.name + "' is off the table"
+                                          : "region '" + g.name + "' is not over its support '" + g.support + "'");
       g.pose.translation().z() = top;
       p.regions.push_back(g);
     }

@@ -59,7 +59,18 @@ void check_names(const Problem& p) {
 
 void check_table(const Problem& p) {
   const Table& t = p.table;
-  if (!(t.size.x() > 0 && t.size.y() > 0 && t.thickness > 0)) fail({p.source}, "table size and thickness must be positive");
+  const SourceLocation where = t.where.file.empty() ? SourceLocation{p.source} : t.where;
+  if (!(t.size.x() > 0 && t.size.y() > 0 && t.thickness > 0)) fail(where, "table size and thickness must be positive");
+  // The MuJoCo scene takes its table from the robot model; a problem with another table would be planned
+  // on a surface the physics does not have.
+  const Table model;
+  constexpr double kTol = 1e-6;
+  if ((t.center - model.center).norm() > kTol || (t.size - model.size).norm() > kTol ||
+      std::abs(t.top_z - model.top_z) > kTol || std::abs(t.thickness - model.thickness) > kTol)
+    fail(where, "the table differs from the robot model's (mjcf/yumi.xml: center [" + std::to_string(model.center.x()) +
+                         ", " + std::to_string(model.center.y()) + "], size [" + std::to_string(model.size.x()) + ", " +
+                         std::to_string(model.size.y()) + "], top_z " + std::to_string(model.top_z) +
+                         "); leave 'table' out to use it");
 }
 
 void check_fixed(const Problem& p) {

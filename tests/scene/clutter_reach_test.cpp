@@ -29,6 +29,7 @@ void prove_clutter(int n, uint64_t seed) {
   const MovableObject& target = *p.find_movable(s.target);
   const std::vector<Grasp> grasps = object_grasps(p, target);
   CollisionScene scene = make_collision_scene(yumi(), p);
+  EXPECT_FALSE(scene.world.robot_in_collision()) << "the robot's start posture touches something";
   // At the start: both arms reach the target kinematically, but every such grasp collides.
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const auto reach = check_grasps(scene, ik(arm), target, grasps);

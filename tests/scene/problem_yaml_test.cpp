@@ -9,10 +9,9 @@ namespace htamp::scene {
 namespace {
 
 const char* kSmall = R"(name: small
-table: {center: [0.45, 0.0], size: [0.7, 1.2], top_z: 0.0, thickness: 0.05}
 fixed:
   - {name: tray, type: tray, position: [0.40, 0.30], size: [0.12, 0.20], capacity: 2}
-  - {name: shelf, type: shelf, position: [0.55, 0.45], size: [0.15, 0.2, 0.3], levels: [shelf1, shelf2]}
+  - {name: shelf, type: shelf, position: [0.60, 0.35], size: [0.15, 0.2, 0.3], levels: [shelf1, shelf2]}
 regions:
   - {name: middle, center: [0.45, 0.0], size: [0.06, 0.06], capacity: 1, stacking: false}
 movable:
@@ -20,7 +19,7 @@ movable:
   - {name: B, size: [0.04, 0.04, 0.05], position: [0.45, -0.2], on: A}
   - {name: C, shape: cylinder, radius: 0.02, height: 0.08, position: [0.40, 0.30], on: tray}
   - {name: D, size: [0.04, 0.04, 0.08], position: [0.45, 0.0]}
-  - {name: E, size: [0.03, 0.03, 0.05], position: [0.54, 0.45], on: shelf2}
+  - {name: E, size: [0.03, 0.03, 0.05], position: [0.59, 0.35], on: shelf2}
 goal:
   - (on-region A tray)
   - (on B A)
@@ -31,11 +30,12 @@ goal:
 TEST(ProblemYaml, LoadsAndExpands) {
   const Problem p = load_problem_string(kSmall, "small.yaml");
   ASSERT_EQ(p.movable.size(), 5u);
-  EXPECT_NEAR(p.find_movable("A")->pose.translation().z(), 0.05, 1e-12);
-  EXPECT_NEAR(p.find_movable("B")->pose.translation().z(), 0.125, 1e-12);
+  const double top = p.table.top_z;  // the robot model's table
+  EXPECT_NEAR(p.find_movable("A")->pose.translation().z(), top + 0.05, 1e-12);
+  EXPECT_NEAR(p.find_movable("B")->pose.translation().z(), top + 0.125, 1e-12);
   EXPECT_EQ(p.find_movable("B")->support, "A");
   EXPECT_EQ(p.find_movable("C")->support, "tray");
-  EXPECT_NEAR(p.find_movable("C")->pose.translation().z(), 0.01 + 0.04, 1e-12);
+  EXPECT_NEAR(p.find_movable("C")->pose.translation().z(), top + 0.01 + 0.04, 1e-12);
   EXPECT_EQ(p.find_movable("E")->support, "shelf");
   const Region* tray = p.find_region("tray");
   ASSERT_NE(tray, nullptr);
@@ -60,6 +60,110 @@ TEST(ProblemYaml, WriterRoundTrips) {
     EXPECT_EQ(q.movable[i].support, p.movable[i].support);
   }
   EXPECT_EQ(q.regions.size(), p.regions.size());
+}
+
+// --- bad input: every error names the file and the line of the offending declaration ----------------------
+
+struct BadCase {
+  const char* what;
+  std::string yaml;
+  int line;                // expected line in "bad.yaml:LINE:..."
+  const char* message;     // expected part of the message
+};
+
+// A valid problem; each case below replaces one line of it.
+const std::vector<std::string> kBase = {
+    "name: bad",                                                                   // 1
+    "regions:",                                                                    // 2
+    "  - {name: middle, center: [0.40, 0.0], size: [0.05, 0.05], capacity: 1}",   // 3
+    "movable:",                                                                    // 4
+    "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2]}",             // 5
+    "  - {name: B, size: [0.04, 0.04, 0.1], position: [0.45, 0.2]}",              // 6
+    "goal:",                                                                       // 7
+    "  - (on B A)",                                                                // 8
+};
+
+std::string with_line(int line, const std::string& text) {
+  std::string out;
+  for (size_t i = 0; i < kBase.size(); ++i) out += (static_cast<int>(i) + 1 == line ? text : kBase[i]) + "\n";
+  return out;
+}
+
+TEST(ProblemYaml, BaseOfTheBadCasesIsValid) { EXPECT_NO_THROW(load_problem_string(with_line(0, ""), "bad.yaml")); }
+
+TEST(ProblemYaml, BadInputIsReportedWithFileAndLine) {
+  const std::vector<BadCase> cases = {
+      {"malformed YAML", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2]"), 6, "malformed YAML"},
+      {"unknown object in a goal", with_line(8, "  - (on B Z)"), 8, "unknown object 'Z'"},
+      {"unknown region in a goal", with_line(8, "  - (on-region A nowhere)"), 8, "unknown region 'nowhere'"},
+      {"overlapping objects", with_line(6, "  - {name: B, size: [0.04, 0.04, 0.1], position: [0.46, -0.19]}"), 6, "'A' and 'B' overlap"},
+      {"negative size", with_line(5, "  - {name: A, size: [-0.04, 0.04, 0.1], position: [0.45, -0.2]}"), 5, "size must be positive"},
+      {"zero radius", with_line(5, "  - {name: A, shape: cylinder, radius: 0, height: 0.1, position: [0.45, -0.2]}"), 5, "radius must be positive"},
+      {"negative mass", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: -1}"), 5, "mass must be positive"},
+      {"duplicate name", with_line(6, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, 0.2]}"), 6, "duplicate object name 'A'"},
+      {"off the table", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.75, -0.2]}"), 5, "off the table"},
+      {"floating", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2, 0.4]}"), 5, "does not rest on anything"},
+      {"unknown key", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], colour: [1, 0, 0]}"), 5, "unknown key 'colour'"},
+      {"wrong type", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: heavy}"), 5, "mass must be a number"},
+      {"short vector", with_line(5, "  - {name: A, size: [0.04, 0.04], position: [0.45, -0.2]}"), 5, "must have 3 numbers"},
+      {"unknown shape", with_line(5, "  - {name: A, shape: cone, size: [0.04, 0.04, 0.1], position: [0.45, -0.2]}"), 5, "unknown shape 'cone'"},
+      {"unknown support", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], on: cloud}"), 5, "unknown support 'cloud'"},
+      {"unclosed goal", with_line(8, "  - (on B A"), 8, "missing ')'"},
+      {"unknown predicate", with_line(8, "  - (under B A)"), 8, "unknown predicate 'under'"},
+      {"wrong arity", with_line(8, "  - (on B)"), 8, "takes 2 arguments"},
+      {"bad arm", with_line(8, "  - (holding middle A)"), 8, "the arm must be left, right or a ?variable"},
+      {"goal on a fixed object", with_line(8, "  - (on B table)"), 8, "unknown object 'table'"},
+      {"capacity exceeded",
+       "name: bad\n"
+       "regions:\n"
+       "  - {name: middle, center: [0.40, 0.0], size: [0.10, 0.05], capacity: 1}\n"
+       "movable:\n"
+       "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.375, 0.0]}\n"
+       "  - {name: B, size: [0.04, 0.04, 0.1], position: [0.425, 0.0]}\n",
+       3, "more than its capacity 1"},
+      {"region off the table", with_line(3, "  - {name: middle, center: [0.40, 0.6], size: [0.05, 0.05]}"), 3, "off the table"},
+      {"bad region name", with_line(3, "  - {name: \"mid dle\", center: [0.40, 0.0], size: [0.05, 0.05]}"), 3, "names may only use"},
+      {"table not the model's", "table: {top_z: 0.0}\n" + with_line(0, ""), 1, "differs from the robot model's"},
+      {"unknown top-level key", "tabel: {top_z: 0.1}\n" + with_line(0, ""), 1, "unknown key 'tabel'"},
+  };
+  for (const BadCase& c : cases) {
+    SCOPED_TRACE(c.what);
+    try {
+      load_problem_string(c.yaml, "bad.yaml");
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.where().file, "bad.yaml");
+      EXPECT_EQ(e.where().line, c.line) << what;
+      EXPECT_NE(what.find(c.message), std::string::npos) << what;
+      EXPECT_EQ(what.rfind("bad.yaml:" + std::to_string(c.line) + ":", 0), 0u) << what;
+    }
+  }
+}
+
+TEST(ProblemYaml, StackingRuleAndNoStackingRegionsAreEnforcedAtTheStart) {
+  const std::string big_on_small = R"(movable:
+  - {name: A, size: [0.03, 0.03, 0.06], position: [0.45, -0.2], features: [small]}
+  - {name: B, size: [0.03, 0.03, 0.06], position: [0.45, -0.2], on: A, features: [big]}
+)";
+  EXPECT_THROW(load_problem_string(big_on_small, "s.yaml"), InputError);
+  const std::string stacked_in_no_stacking = R"(regions:
+  - {name: middle, center: [0.45, -0.2], size: [0.05, 0.05], stacking: false}
+movable:
+  - {name: A, size: [0.03, 0.03, 0.06], position: [0.45, -0.2]}
+  - {name: B, size: [0.03, 0.03, 0.06], position: [0.45, -0.2], on: A}
+)";
+  try {
+    load_problem_string(stacked_in_no_stacking, "s.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("forbids stacking"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().line, 5);
+  }
+}
+
+TEST(ProblemYaml, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_problem_file("/nonexistent/problem.yaml"), InputError);
 }
 
 }  // namespace
