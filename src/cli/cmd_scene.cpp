@@ -6,8 +6,11 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "geometry/model_paths.h"
+#include "geometry/robot_model.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
+#include "scene/robot_check.h"
 #include "scene/summary.h"
 
 namespace htamp::cli {
@@ -51,12 +54,32 @@ void register_scene_commands(CLI::App& app, CommandContext& ctx) {
     ctx.exit_code = kOk;
   });
 
-  auto problem_path = std::make_shared<std::string>();
-  auto* check = app.add_subcommand("check", "Load and validate a problem file; print a JSON summary");
-  check->add_option("problem", *problem_path, "Problem file (YAML)")->required();
-  check->callback([problem_path, &ctx] {
-    const scene::Problem p = scene::load_problem_file(*problem_path);
-    std::cout << scene::problem_summary(p).dump(2) << "\n";
+  struct CheckOptions {
+    std::string problem;
+    bool reach = false;
+  };
+  auto check_options = std::make_shared<CheckOptions>();
+  auto* check = app.add_subcommand(
+      "check", "Load and validate a problem file (format, geometry, the robot's start against the model); print a JSON summary");
+  check->add_option("problem", check_options->problem, "Problem file (YAML)")->required();
+  check->add_flag("--reach", check_options->reach,
+                  "Also say which arms reach each object (IK over its grasps where it stands, collisions ignored)");
+  check->callback([check_options, &ctx] {
+    const scene::Problem p = scene::load_problem_file(check_options->problem);
+    const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+    scene::validate_robot_start(model, p);
+    nlohmann::json summary = scene::problem_summary(p);
+    if (check_options->reach) {
+      nlohmann::json reach = nlohmann::json::object();
+      for (const scene::ObjectReach& r : scene::object_reach(model, p)) {
+        nlohmann::json arms = nlohmann::json::array();
+        if (r.left) arms.push_back("left");
+        if (r.right) arms.push_back("right");
+        reach[r.object] = arms;
+      }
+      summary["reach"] = reach;
+    }
+    std::cout << summary.dump(2) << "\n";
     ctx.exit_code = kOk;
   });
 }

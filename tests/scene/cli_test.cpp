@@ -78,6 +78,12 @@ TEST(SceneCli, CheckPrintsASummary) {
   EXPECT_TRUE(j["valid"].get<bool>());
   EXPECT_EQ(j["counts"]["movable"].get<int>(), 6);
   EXPECT_EQ(j["goal"].size(), 4u);
+  // --reach: which arms reach each object, from the model.
+  const CommandRun reach = htamp(std::string("check --reach '") + HTAMP_SOURCE_DIR + "/domains/tray_shelf/tray_shelf.yaml'");
+  ASSERT_EQ(reach.code, 0) << reach.err;
+  const nlohmann::json k = nlohmann::json::parse(reach.out);
+  EXPECT_EQ(k["reach"]["A"], nlohmann::json::array({"right"}));
+  EXPECT_EQ(k["reach"]["D"], nlohmann::json::array({"left", "right"}));
 }
 
 TEST(SceneCli, BadInputExitsWithTwoAndNamesTheLine) {
@@ -96,6 +102,7 @@ TEST(SceneCli, BadInputExitsWithTwoAndNamesTheLine) {
       {"unknown_region.yaml", base + "goal:\n  - (in-region A shelf9)\n", "unknown_region.yaml:5:5: goal (in-region A shelf9): unknown region"},
       {"overlap.yaml", base + "  - {name: C, size: [0.04, 0.04, 0.1], position: [0.46, -0.21]}\n", "overlap.yaml:4:5: objects 'A' and 'C' overlap"},
       {"negative.yaml", "movable:\n  - {name: A, size: [0.04, -0.04, 0.1], position: [0.45, -0.2]}\n", "negative.yaml:2:"},
+      {"limits.yaml", "robot: {left: [0, 1.5, 0, 0, 0, 0, 0]}\n" + base, "left joint 2 (chain order) = 1.5"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "scene/fixed_objects.h"
+#include "scene/robot_check.h"
 #include "scene/overlap.h"
 #include "scene/stacking.h"
 #include "scene/support.h"
@@ -80,6 +81,17 @@ TEST(TrayShelf, LoadsAndRestsOnTheTable) {
   CollisionScene scene = fresh_scene();
   EXPECT_FALSE(scene.world.robot_in_collision()) << scene.world.describe(scene.world.check_robot(
       collision::RobotQuery::whole_robot(collision::QueryMode::AllObjects)));
+}
+
+// The start is within the joint limits and collision-free; the per-object reach computed from the model
+// agrees with the scene's design.
+TEST(TrayShelf, RobotStartIsValidAndObjectReachMatchesTheDesign) {
+  EXPECT_NO_THROW(validate_robot_start(yumi(), tray_shelf()));
+  for (const ObjectReach& r : object_reach(yumi(), tray_shelf())) {
+    const bool right_side = r.object == "A" || r.object == "B" || r.object == "H" || r.object == "I";
+    EXPECT_EQ(r.left, !right_side) << r.object;
+    EXPECT_TRUE(r.right) << r.object;
+  }
 }
 
 // A, B, I and H stand out of the left arm's reach: no IK solution for any of their grasps, collisions ignored.
