@@ -85,7 +85,7 @@ void run_pddl(const PddlArgs& args, CommandContext& ctx) {
 void run_validate(const std::string& domain_file, const std::string& problem_file, const std::string& plan_file,
                   CommandContext& ctx) {
   pddl::Domain d = pddl::read_domain_file(domain_file);
-  pddl::Problem p = pddl::read_problem_file(plan_file == problem_file ? problem_file : problem_file, d);
+  pddl::Problem p = pddl::read_problem_file(problem_file, d);
   std::ifstream in(plan_file);
   if (!in) throw InputError(SourceLocation{plan_file, 0, 0}, "cannot read file");
   std::stringstream text;
