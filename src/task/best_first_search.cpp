@@ -115,7 +115,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
 
   try {
     if (options.use_landmarks && options.goal.empty()) {
-      landmarks = std::make_unique<LandmarkGraph>(task, start, options.deadline);
+      landmarks = std::make_unique<LandmarkGraph>(task, start, options.deadline, options.goal_agenda);
       if (landmarks->size() == 0) landmarks.reset();
     }
     auto [root, fresh_root] = register_node(start, -1, -1);

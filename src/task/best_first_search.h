@@ -19,6 +19,7 @@ namespace htamp::task {
 struct BestFirstOptions {
   bool use_helpful_actions = true;
   bool use_landmarks = false;
+  std::vector<std::vector<FactId>> goal_agenda;  // orders the goal landmarks (landmarks.h); may be empty
   int preferred_boost = 1000;
   Deadline deadline;
   TransitionValidator* validator = nullptr;  // optional, see search.h

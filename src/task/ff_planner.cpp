@@ -51,6 +51,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
   }
   BestFirstOptions bfs;
   bfs.use_landmarks = options.landmarks_in_best_first;
+  if (bfs.use_landmarks && options.goal_agenda && heuristic.supports_other_goals()) bfs.goal_agenda = compute_goal_agenda(task);
   bfs.deadline = options.deadline;
   bfs.validator = options.validator;
   out.result = greedy_best_first_search(task, heuristic, start, bfs);

@@ -67,7 +67,8 @@ class Exclusion {
 
 }  // namespace
 
-LandmarkGraph::LandmarkGraph(const Task& task, const State& start, const Deadline& deadline, int max_candidates) {
+LandmarkGraph::LandmarkGraph(const Task& task, const State& start, const Deadline& deadline,
+                             const std::vector<std::vector<FactId>>& agenda, int max_candidates) {
   Exclusion ex(task);
   ex.explore(start, -1);
   std::vector<FactId> reachable;
@@ -119,6 +120,12 @@ LandmarkGraph::LandmarkGraph(const Task& task, const State& start, const Deadlin
   for (size_t l = 0; l < facts_.size(); ++l)
     for (size_t m = 0; m < facts_.size(); ++m)
       if (after[l][m] && !after[m][l]) predecessors_[m].push_back(static_cast<int>(l));
+  // Goals of an agenda entry come after those of the entry before.
+  for (size_t k = 1; k < agenda.size(); ++k)
+    for (FactId g : agenda[k])
+      for (FactId before : agenda[k - 1])
+        if (index_of[g] >= 0 && index_of[before] >= 0 && !after[index_of[g]][index_of[before]])
+          predecessors_[index_of[g]].push_back(index_of[before]);
 }
 
 LandmarkGraph::Reached LandmarkGraph::initial_reached(const State& start) const {

@@ -20,8 +20,11 @@ namespace htamp::task {
 
 class LandmarkGraph {
  public:
-  // Tests at most `max_candidates` facts (each test is one relaxed exploration).
-  LandmarkGraph(const Task& task, const State& start, const Deadline& deadline, int max_candidates = 20000);
+  // Tests at most `max_candidates` facts (each test is one relaxed exploration). A goal agenda, if
+  // given, orders the goal landmarks too (a goal counts as reached only after the goals of the
+  // earlier entries), like LAMA's reasonable orderings.
+  LandmarkGraph(const Task& task, const State& start, const Deadline& deadline,
+                const std::vector<std::vector<FactId>>& agenda = {}, int max_candidates = 20000);
 
   int size() const { return static_cast<int>(facts_.size()); }
   FactId fact(int landmark) const { return facts_[landmark]; }
