@@ -16,6 +16,7 @@
 #include "scene/problem_yaml.h"
 #include "geometry/robot_model.h"
 #include "sim/pick_place.h"
+#include "sim/rrt_free_motion.h"
 #include "sim/plan_json.h"
 #include "sim/plan_runner.h"
 #include "sim/problem_hash.h"
@@ -70,12 +71,12 @@ struct RecordingFlags {
 struct PhysicsFlags {
   bool weld = false;
   double settle = 1.0;
-  double timestep = 0.002;
+  double timestep = sim::SceneBuildOptions{}.timestep;
 
   void add_to(CLI::App* cmd) {
     cmd->add_flag("--weld", weld, "attach grasped objects with welds instead of friction (diagnosis)");
     cmd->add_option("--settle", settle, "seconds simulated after the last step (default 1)");
-    cmd->add_option("--timestep", timestep, "physics timestep in seconds (default 0.002)");
+    cmd->add_option("--timestep", timestep, "physics timestep in seconds (default 0.004)");
   }
   sim::RunOptions options() const {
     if (!(timestep > 0 && timestep <= 0.01)) throw InputError("--timestep must be in (0, 0.01]");
@@ -167,9 +168,15 @@ PickPlaceRun run_pick_place(uint64_t seed, const sim::RunOptions& ro, const geom
   run.scene = sim::make_pick_place_scene(seed);
   sim::PickPlaceOptions options;
   options.seed = seed;
+  // Free motions (to the pre-grasp, the transfer, back home) by RRT-Connect around the table and objects.
+  sim::RrtFreeMotion motion(run.scene.problem, robot, seed);
+  options.motion_planner = &motion;
   run.script = sim::script_pick_place(run.scene.problem, run.scene.object, run.scene.goal_region, run.scene.arm,
                                       robot, options);
-  if (!run.script.ok) return run;
+  if (!run.script.ok) {
+    if (!motion.last_failure().empty()) run.script.message += " (last motion planning failure: " + motion.last_failure() + ")";
+    return run;
+  }
   sim::PlanRunner runner(run.scene.problem, ro);
   std::unique_ptr<render::FrameRecorder> recorder;
   if (recording) {
@@ -233,14 +240,7 @@ void write_json_file(const nlohmann::json& j, const std::string& path) {
 }
 
 void register_bench(CLI::App& app, CommandContext& ctx) {
-  // "bench" may already exist (another layer's benchmarks): add to it rather than clash.
-  CLI::App* bench = nullptr;
-  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
-    if (sub->get_name() == "bench") bench = sub;
-  if (!bench) {
-    bench = app.add_subcommand("bench", "benchmarks");
-    bench->require_subcommand(1);
-  }
+  CLI::App* bench = bench_command(app);
 
   struct PickArgs {
     int seeds = 20;
@@ -298,7 +298,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     int objects = 40;
     uint64_t seed = 0;
     double seconds = 10;
-    double timestep = 0.002;
+    double timestep = sim::SceneBuildOptions{}.timestep;
     int frames = 100;
     std::string out;
   };
@@ -307,7 +307,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   simb->add_option("--objects", sa->objects, "clutter objects around the target (default 40)");
   simb->add_option("--seed", sa->seed, "clutter seed (default 0)");
   simb->add_option("--seconds", sa->seconds, "simulated seconds (default 10)");
-  simb->add_option("--timestep", sa->timestep, "physics timestep (default 0.002)");
+  simb->add_option("--timestep", sa->timestep, "physics timestep (default 0.004)");
   simb->add_option("--frames", sa->frames, "frames rendered at 640x480 (default 100)");
   simb->add_option("--out", sa->out, "also write the results JSON here");
   simb->callback([sa, &ctx]() {

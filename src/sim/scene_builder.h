@@ -16,7 +16,11 @@ namespace htamp::sim {
 
 struct SceneBuildOptions {
   std::string robot_mjcf_path;      // "" = the repository's mjcf/yumi.xml
-  double timestep = 0.002;          // s
+  // s. Measured (results/sim/README.md): friction grasps hold as well at 0.004 as at 0.002 (20/20
+  // pick-and-places each, 1.5 against 1.4 mm slip over 19 cm of carrying), the clutter and tray/shelf
+  // scenes rest still (< 1 mm in 1 s) at both, and 0.004 simulates the 40-object clutter scene about twice
+  // as fast, which the >= 10x real-time budget needs.
+  double timestep = 0.004;
   bool grasp_welds = true;          // declare the inactive (gripper, object) welds
   int offscreen_width = 1280;       // largest frame a renderer of this model may ask for
   int offscreen_height = 960;

@@ -8,6 +8,7 @@
 #include "sim/pick_place.h"
 #include "sim/plan_runner.h"
 #include "sim/problem_hash.h"
+#include "sim/rrt_free_motion.h"
 
 namespace htamp::sim {
 namespace {
@@ -18,9 +19,12 @@ const geometry::RobotModel& robot_model() {
   return model;
 }
 
+// The script as the CLI runs it: free motions by RRT-Connect.
 PickPlaceScript script_for(const PickPlaceScene& s, uint64_t seed) {
   PickPlaceOptions o;
   o.seed = seed;
+  RrtFreeMotion motion(s.problem, robot_model(), seed);
+  o.motion_planner = &motion;
   PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot_model(), o);
   EXPECT_TRUE(script.ok) << script.message;
   return script;
