@@ -12,3 +12,8 @@ if(TARGET htamp)
   add_dependencies(sim_cli_test htamp)
   gtest_discover_tests(sim_cli_test DISCOVERY_TIMEOUT 30)
 endif()
+
+# Heavy: the 20-seed pick-and-place sweep (ctest -L heavy).
+add_executable(sim_heavy_test pick_place_sweep.cpp)
+target_link_libraries(sim_heavy_test PRIVATE htamp_sim GTest::gtest_main)
+gtest_discover_tests(sim_heavy_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS heavy)
