@@ -53,16 +53,20 @@ MovableObject random_object(SeededRandom& rng, const std::string& name, double h
   return o;
 }
 
-// The corridor grasp: the target's side grasp whose approach is closest to the corridor yaw, roll 0.
-const Grasp* corridor_grasp(const std::vector<Grasp>& grasps, const Pose& world_T_target, double corridor_yaw) {
+// The corridor grasp: the target's side grasp whose approach is closest to the corridor yaw; among equals
+// the one nearest the target's mid-height, then the first (roll 0).
+const Grasp* corridor_grasp(const std::vector<Grasp>& grasps, const MovableObject& target, double corridor_yaw) {
   const Grasp* best = nullptr;
   double best_err = 1e9;
   for (const Grasp& g : grasps) {
     if (g.kind != Grasp::Kind::Side) continue;
-    const Eigen::Vector3d a = world_T_target.linear() * g.approach();
+    const Eigen::Vector3d a = target.pose.linear() * g.approach();
     const double err = std::abs(std::remainder(std::atan2(a.y(), a.x()) - corridor_yaw, 2 * kPi)) +
-                       1e-3 * std::abs(g.height - 0.5 * 0.1);  // ties: the middle height
-    if (err < best_err) { best_err = err; best = &g; }
+                       1e-3 * std::abs(g.height - 0.5 * target.height());
+    if (err < best_err) {
+      best_err = err;
+      best = &g;
+    }
   }
   return best;
 }
@@ -165,7 +169,7 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
 
   // The corridor: the path of the hand along the corridor grasp, widened; nothing but ring blockers in it.
   const std::vector<Grasp> target_grasps = object_grasps(p, p.movable[0]);
-  const Grasp* cg = corridor_grasp(target_grasps, p.movable[0].pose, params.corridor_yaw);
+  const Grasp* cg = corridor_grasp(target_grasps, p.movable[0], params.corridor_yaw);
   if (!cg) throw InputError("clutter: the target has no side grasp");
   UprightSolid corridor = side_grasp_hand_solid(p.movable[0].pose, *cg, params.corridor_length);
   corridor.half.y() = std::max(corridor.half.y(), params.corridor_half_width);

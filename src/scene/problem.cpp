@@ -3,24 +3,19 @@
 namespace htamp::scene {
 
 namespace {
-template <typename T>
-T* find_named(std::vector<T>& items, const std::string& name) {
-  for (T& item : items)
+// The first item named `name` in a (const or mutable) vector, or nullptr.
+template <typename Items>
+auto find_named(Items& items, const std::string& name) -> decltype(&items.front()) {
+  for (auto& item : items)
     if (item.name == name) return &item;
   return nullptr;
 }
 }  // namespace
 
-const MovableObject* Problem::find_movable(const std::string& n) const {
-  return find_named(const_cast<std::vector<MovableObject>&>(movable), n);
-}
+const MovableObject* Problem::find_movable(const std::string& n) const { return find_named(movable, n); }
 MovableObject* Problem::find_movable(const std::string& n) { return find_named(movable, n); }
-const FixedObject* Problem::find_fixed(const std::string& n) const {
-  return find_named(const_cast<std::vector<FixedObject>&>(fixed), n);
-}
-const Region* Problem::find_region(const std::string& n) const {
-  return find_named(const_cast<std::vector<Region>&>(regions), n);
-}
+const FixedObject* Problem::find_fixed(const std::string& n) const { return find_named(fixed, n); }
+const Region* Problem::find_region(const std::string& n) const { return find_named(regions, n); }
 
 const GraspPolicy& Problem::grasp_policy(const MovableObject& object) const {
   return object.grasps ? *object.grasps : grasps;

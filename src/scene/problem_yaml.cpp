@@ -167,8 +167,9 @@ void read_robot(const Reader& r, const YAML::Node& n, RobotStart& s) {
 }
 
 Features read_features(const Reader& r, const YAML::Node& n) {
+  if (!n.IsSequence()) r.fail(n, "features must be a list, e.g. [big, heavy]");
   Features f;
-  for (const auto& item : n.IsSequence() ? n : YAML::Node()) {
+  for (const auto& item : n) {
     const std::string name = r.text(item, "feature");
     if (name == "big") f.big = true;
     else if (name == "small") f.small = true;
@@ -176,7 +177,6 @@ Features read_features(const Reader& r, const YAML::Node& n) {
     else if (name == "light") f.light = true;
     else r.fail(item, "unknown feature '" + name + "' (known: big, small, heavy, light)");
   }
-  if (!n.IsSequence()) r.fail(n, "features must be a list, e.g. [big, heavy]");
   if (f.big && f.small) r.fail(n, "an object cannot be both big and small");
   if (f.heavy && f.light) r.fail(n, "an object cannot be both heavy and light");
   return f;
