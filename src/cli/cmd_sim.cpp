@@ -314,7 +314,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     scene::ClutterParams params;
     params.objects = sa->objects;
     params.seed = sa->seed;
-    params.table = sim::table_of_robot_model();
+    params.table = scene::Table{};
     const scene::Problem problem = scene::generate_clutter(params).problem;
     sim::RunOptions ro;
     ro.execution.settle_time = sa->seconds;

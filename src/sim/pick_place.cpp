@@ -114,7 +114,7 @@ PickPlaceScene make_pick_place_scene(uint64_t seed) {
   scene::Problem& p = s.problem;
   p.name = "pick_place_s" + std::to_string(seed);
   p.description = "Scripted pick-and-place: the right arm moves box a into region goal; b stands by.";
-  p.table = table_of_robot_model();
+  p.table = scene::Table{};  // the model's table (geometry/yumi_constants.h)
   const double top = p.table.top_z;
 
   scene::MovableObject a;

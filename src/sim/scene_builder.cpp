@@ -197,22 +197,6 @@ BuiltScene build_scene(const Problem& problem, const SceneBuildOptions& options)
   return built;
 }
 
-scene::Table table_of_robot_model(const std::string& robot_mjcf_path) {
-  const std::string path = robot_mjcf_path.empty() ? default_robot_mjcf_path() : robot_mjcf_path;
-  ModelPtr m = compile_mjcf({"robot.xml", read_text_file(path)}, {}, path);
-  const int g = mj_name2id(m.get(), mjOBJ_GEOM, "table");
-  if (g < 0 || m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != 0)
-    throw InputError(SourceLocation{path, 0, 0}, "the robot model has no world box geom named 'table'");
-  scene::Table t;
-  const mjtNum* pos = m->geom_pos + 3 * g;
-  const mjtNum* half = m->geom_size + 3 * g;
-  t.center = Eigen::Vector2d(pos[0], pos[1]);
-  t.size = Eigen::Vector2d(2 * half[0], 2 * half[1]);
-  t.top_z = pos[2] + half[2];
-  t.thickness = 2 * half[2];
-  return t;
-}
-
 void apply_robot_start(const mjModel* m, mjData* d, const Problem& problem, const RobotBinding& binding) {
   const ResolvedRobot robot = resolve_robot(m, binding);
   const std::array<double, 7>* arms[2] = {&problem.start.left, &problem.start.right};

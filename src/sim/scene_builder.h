@@ -54,9 +54,6 @@ BuiltScene build_scene(const scene::Problem& problem, const SceneBuildOptions& o
 // Index of the problem's things in a compiled scene (throws InputError for a body missing from the model).
 SceneIndex index_scene(const mjModel* m, const scene::Problem& problem);
 
-// The table of the robot model (its geom "table": a box), as a problem states it; generators use it so their
-// objects stand on the table MuJoCo simulates. Throws InputError if the model has no table box.
-scene::Table table_of_robot_model(const std::string& robot_mjcf_path = "");
 
 // Sets the robot's joints to the problem's start configuration (arms and fingers) and computes positions.
 void apply_robot_start(const mjModel* m, mjData* d, const scene::Problem& problem, const RobotBinding& binding);

@@ -36,7 +36,7 @@ TEST_P(ClutterRestsStill, FiveSeeds) {
     scene::ClutterParams params;
     params.objects = GetParam();
     params.seed = seed;
-    params.table = table_of_robot_model();
+    params.table = scene::Table{};
     const scene::ClutterScene clutter = scene::generate_clutter(params);
     EXPECT_LT(worst_drift(clutter.problem, 1.0), 1e-3) << "N=" << GetParam() << " seed " << seed;
   }
@@ -50,7 +50,7 @@ TEST(SceneRestsStill, PaperFigure1TrayShelfScene) {
 }
 
 TEST(SceneRestsStill, TrayStackAndCylinder) {
-  const scene::Table t = table_of_robot_model();
+  const scene::Table t;  // the model's table
   std::string yaml = "name: tray_stack\ntable: {center: [" + std::to_string(t.center.x()) + ", " +
                      std::to_string(t.center.y()) + "], size: [" + std::to_string(t.size.x()) + ", " +
                      std::to_string(t.size.y()) + "], top_z: " + std::to_string(t.top_z) + "}\n" + R"(fixed:
