@@ -13,6 +13,9 @@ add_library(htamp_task STATIC
   best_first_search.cpp
   goal_agenda.cpp
   landmarks.cpp
+  relaxed_exploration.cpp
+  mutexes.cpp
+  reasonable_orderings.cpp
   ff_planner.cpp
   plan_validator.cpp
   solve.cpp)

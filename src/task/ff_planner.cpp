@@ -1,49 +1,113 @@
 #include "task/ff_planner.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "task/goal_agenda.h"
+#include "task/mutexes.h"
+#include "task/reasonable_orderings.h"
+#include "task/relaxed_exploration.h"
 
 namespace htamp::task {
+
+namespace {
+
+// What asks, before each agenda entry, which landmarks must be reached first (reasonable_orderings.h).
+struct OrderingOracle {
+  MutexTable mutexes;
+  RelaxedExploration exploration;
+  OrderingOracle(const Task& task, const State& start, const Deadline& deadline)
+      : mutexes(task, start, deadline), exploration(task) {}
+};
+
+std::vector<FactId> sorted_union(std::vector<FactId> a, const std::vector<FactId>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  std::sort(a.begin(), a.end());
+  a.erase(std::unique(a.begin(), a.end()), a.end());
+  return a;
+}
+
+// Enforced hill-climbing entry by entry along `agenda`, each entry's goals kept for the entries after
+// it. With an oracle, each entry is preceded by climbs to the landmarks reasonably ordered before its
+// goals, one at a time, asked again after each (at most `max_detours` per entry).
+SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& start,
+                          const std::vector<std::vector<FactId>>& agenda, const PlannerOptions& options,
+                          OrderingOracle* oracle, int max_detours = 64) {
+  SearchResult out;
+  State current = start;
+  std::vector<FactId> kept;
+  auto climb = [&](const std::vector<FactId>& goal) {
+    EhcOptions ehc;
+    ehc.deadline = options.deadline;
+    ehc.validator = options.validator;
+    ehc.max_plateau_evaluations = options.max_plateau_evaluations;
+    ehc.goal = goal;
+    SearchResult r = enforced_hill_climbing(task, heuristic, current, ehc);
+    out.statistics += r.statistics;
+    if (r.status == SearchStatus::Solved) {
+      out.plan.insert(out.plan.end(), r.plan.begin(), r.plan.end());
+      current = std::move(r.end_state);
+    }
+    return r.status;
+  };
+  for (size_t i = 0; i < agenda.size(); ++i) {
+    // Landmarks reached by detours stay required until the entry is achieved: C taken off U so that
+    // a tower can be built on C must not go back onto U on the way.
+    std::vector<FactId> detours;
+    if (oracle) {
+      for (int detour = 0; detour < max_detours; ++detour) {
+        std::vector<FactId> first = landmarks_to_reach_before(task, oracle->mutexes, oracle->exploration, current,
+                                                              agenda[i], sorted_union(kept, detours), options.deadline);
+        if (first.empty()) break;
+        std::vector<FactId> with = sorted_union(detours, {first.front()});
+        SearchStatus st = climb(sorted_union(kept, with));
+        if (st == SearchStatus::Timeout) return out.status = st, out;
+        if (st != SearchStatus::Solved) break;  // try the entry itself
+        detours = std::move(with);
+      }
+    }
+    kept = sorted_union(kept, agenda[i]);
+    // The last entry aims at the task's goal itself (empty goal), which includes every entry.
+    // (A detour landmark mutex with a goal of the entry was ordered before that goal: let it go.)
+    std::vector<FactId> still;
+    for (FactId d : detours)
+      if (std::none_of(agenda[i].begin(), agenda[i].end(), [&](FactId g) { return oracle->mutexes.mutex(d, g); }))
+        still.push_back(d);
+    SearchStatus st = climb(i + 1 < agenda.size() || !still.empty() ? sorted_union(kept, still) : std::vector<FactId>{});
+    // From the start state, a relaxed dead end towards part of the goal proves the task unsolvable;
+    // from a later state it only says EHC walked into a dead end.
+    if (st == SearchStatus::Unsolvable && (i > 0 || oracle)) st = SearchStatus::Failed;
+    if (st != SearchStatus::Solved) return out.status = st, out;
+  }
+  out.status = SearchStatus::Solved;
+  out.end_state = std::move(current);
+  return out;
+}
+
+}  // namespace
 
 PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, const State& start, const PlannerOptions& options) {
   PlannerResult out;
   SearchStatistics total;
   if (options.mode == SearchMode::EnforcedHillClimbing) {
+    const bool agenda_possible = options.goal_agenda && heuristic.supports_other_goals();
     std::vector<std::vector<FactId>> agenda{task.goal};
-    if (options.goal_agenda && heuristic.supports_other_goals()) agenda = compute_goal_agenda(task);
-    State current = start;
-    std::vector<ActionId> plan;
-    std::vector<FactId> goal_so_far;
-    bool failed = false;
-    for (size_t i = 0; i < agenda.size() && !failed; ++i) {
-      EhcOptions ehc;
-      ehc.deadline = options.deadline;
-      ehc.validator = options.validator;
-      ehc.max_plateau_evaluations = options.max_plateau_evaluations;
-      goal_so_far.insert(goal_so_far.end(), agenda[i].begin(), agenda[i].end());
-      std::sort(goal_so_far.begin(), goal_so_far.end());
-      if (i + 1 < agenda.size()) ehc.goal = goal_so_far;  // the last entry aims at the task's goal itself
-      SearchResult r = enforced_hill_climbing(task, heuristic, current, ehc);
+    if (agenda_possible) agenda = compute_goal_agenda(task);
+    SearchResult r = climb_agenda(task, heuristic, start, agenda, options, nullptr);
+    total += r.statistics;
+    // Second try: the same agenda, with detours to the landmarks that must come before each entry.
+    if (r.status == SearchStatus::Failed && agenda_possible && options.reasonable_orderings) {
+      out.used_reasonable_orderings = true;
+      try {
+        OrderingOracle oracle(task, start, options.deadline);
+        r = climb_agenda(task, heuristic, start, agenda, options, &oracle);
+      } catch (const TimeoutError&) {
+        r.status = SearchStatus::Timeout;
+      }
       total += r.statistics;
-      // From the start state, a relaxed dead end towards part of the goal proves the task unsolvable;
-      // from a later state it only says EHC walked into a dead end.
-      if (r.status == SearchStatus::Timeout || (r.status == SearchStatus::Unsolvable && i == 0)) {
-        out.result = std::move(r);
-        out.result.statistics = total;
-        return out;
-      }
-      if (r.status != SearchStatus::Solved) {
-        failed = true;
-        break;
-      }
-      plan.insert(plan.end(), r.plan.begin(), r.plan.end());
-      current = std::move(r.end_state);
     }
-    if (!failed) {
-      out.result.status = SearchStatus::Solved;
-      out.result.plan = std::move(plan);
-      out.result.end_state = std::move(current);
+    if (r.status != SearchStatus::Failed) {
+      out.result = std::move(r);
       out.result.statistics = total;
       return out;
     }

@@ -18,12 +18,16 @@ struct PlannerOptions {
   // Enforced hill-climbing hands over to best-first search when one plateau search evaluates more
   // states than this (0: never, as in FF).
   long max_plateau_evaluations = 10000;
+  // When enforced hill-climbing along the goal agenda fails, try once more with detours: before each
+  // entry, reach the landmarks reasonably ordered before its goals (reasonable_orderings.h).
+  bool reasonable_orderings = true;
   // The best-first search (fall-back or mode) also follows the landmark count, as LAMA does.
   bool landmarks_in_best_first = true;
 };
 
 struct PlannerResult {
   SearchResult result;   // statistics summed over both searches
+  bool used_reasonable_orderings = false;  // the second climb, with detours, ran
   bool used_fallback = false;
 };
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "task/relaxed_planning_graph.h"
+#include "task/relaxed_exploration.h"
 
 namespace htamp::task {
 
@@ -11,65 +11,11 @@ namespace {
 bool test_bit(const LandmarkGraph::Reached& r, int i) { return (r[i >> 6] >> (i & 63)) & 1u; }
 void set_bit(LandmarkGraph::Reached& r, int i) { r[i >> 6] |= uint64_t{1} << (i & 63); }
 
-// Relaxed reachability from a state with the operators adding one fact removed.
-class Exclusion {
- public:
-  explicit Exclusion(const Task& task) : task_(task), graph_(task), reached_(task.num_facts(), 0) {
-    const auto& ops = graph_.operators();
-    pre_of_.resize(task.num_facts());
-    for (size_t i = 0; i < ops.size(); ++i)
-      for (FactId f : ops[i].pre) pre_of_[f].push_back(static_cast<int>(i));
-    counter_.resize(ops.size());
-  }
-
-  const RelaxedPlanningGraph& graph() const { return graph_; }
-
-  // Fills reached(); `excluded` < 0 excludes nothing.
-  void explore(const State& start, FactId excluded) {
-    const auto& ops = graph_.operators();
-    std::fill(reached_.begin(), reached_.end(), 0);
-    for (size_t i = 0; i < ops.size(); ++i) counter_[i] = static_cast<int>(ops[i].pre.size());
-    std::vector<FactId> queue;
-    std::vector<int> ready;
-    for (size_t i = 0; i < ops.size(); ++i)
-      if (ops[i].pre.empty()) ready.push_back(static_cast<int>(i));
-    for (FactId f = 0; f < task_.num_facts(); ++f)
-      if (start.test(f)) {
-        reached_[f] = 1;
-        queue.push_back(f);
-      }
-    size_t head = 0;
-    while (true) {
-      while (head < queue.size())
-        for (int op : pre_of_[queue[head++]])
-          if (--counter_[op] == 0) ready.push_back(op);
-      if (ready.empty()) break;
-      int op = ready.back();
-      ready.pop_back();
-      const auto& add = ops[op].add;
-      if (excluded >= 0 && std::binary_search(add.begin(), add.end(), excluded)) continue;
-      for (FactId f : add)
-        if (!reached_[f]) {
-          reached_[f] = 1;
-          queue.push_back(f);
-        }
-    }
-  }
-  bool reached(FactId f) const { return reached_[f]; }
-
- private:
-  const Task& task_;
-  RelaxedPlanningGraph graph_;
-  std::vector<std::vector<int>> pre_of_;
-  std::vector<int> counter_;
-  std::vector<char> reached_;
-};
-
 }  // namespace
 
 LandmarkGraph::LandmarkGraph(const Task& task, const State& start, const Deadline& deadline,
                              const std::vector<std::vector<FactId>>& agenda, int max_candidates) {
-  Exclusion ex(task);
+  RelaxedExploration ex(task);
   ex.explore(start, -1);
   std::vector<FactId> reachable;
   for (FactId f = 0; f < task.num_facts(); ++f)

@@ -4,7 +4,8 @@ add_executable(task_test
   ff_heuristic_test.cpp
   search_test.cpp
   validator_test.cpp
-  tabletop_test.cpp)
+  tabletop_test.cpp
+  orderings_test.cpp)
 target_link_libraries(task_test PRIVATE htamp_task GTest::gtest_main)
 target_compile_definitions(task_test PRIVATE
   HTAMP_PDDL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/pddl/data"
