@@ -1,2 +1,3 @@
-add_library(htamp_core STATIC error.cpp)
+add_library(htamp_core STATIC error.cpp yaml_reader.cpp)
 target_include_directories(htamp_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(htamp_core PUBLIC yaml-cpp)

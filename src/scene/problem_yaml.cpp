@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/yaml_reader.h"
 #include "scene/fixed_objects.h"
 #include "scene/goal.h"
 #include "scene/overlap.h"
@@ -17,93 +18,14 @@ namespace htamp::scene {
 
 namespace {
 
-// Reads typed values out of YAML nodes, turning every problem into an InputError with file:line:column.
-class Reader {
- public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+using Reader = YamlReader;
 
-  SourceLocation at(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null()) return {source_, 0, 0};
-    return {source_, mark.line + 1, mark.column + 1};
-  }
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& what) const { throw InputError(at(node), what); }
-
-  void require_map(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsMap()) fail(node, what + " must be a mapping (key: value)");
-  }
-  void require_sequence(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence()) fail(node, what + " must be a list");
-  }
-  // Rejects keys outside `known`, so a typo is an error rather than a silently ignored setting.
-  void check_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& what) const {
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!known.count(key)) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        fail(kv.first, "unknown key '" + key + "' in " + what + " (known: " + list + ")");
-      }
-    }
-  }
-
-  double number(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a number");
-    double v = 0;
-    try {
-      v = node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + " must be a number, got '" + node.Scalar() + "'");
-    }
-    if (std::isnan(v)) fail(node, what + " must be a number, got NaN");
-    return v;
-  }
-  int integer(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be an integer");
-    try {
-      return node.as<int>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + " must be an integer, got '" + node.Scalar() + "'");
-    }
-  }
-  bool boolean(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be true or false");
-    try {
-      return node.as<bool>();
-    } catch (const YAML::Exception&) {
-      fail(node, what + " must be true or false, got '" + node.Scalar() + "'");
-    }
-  }
-  std::string text(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsScalar()) fail(node, what + " must be a string");
-    return node.Scalar();
-  }
-  std::vector<double> numbers(const YAML::Node& node, const std::string& what, size_t min_n, size_t max_n) const {
-    if (!node.IsSequence()) fail(node, what + " must be a list of numbers");
-    if (node.size() < min_n || node.size() > max_n) {
-      const std::string n = min_n == max_n ? std::to_string(min_n) : std::to_string(min_n) + " to " + std::to_string(max_n);
-      fail(node, what + " must have " + n + " numbers, got " + std::to_string(node.size()));
-    }
-    std::vector<double> out;
-    for (const auto& item : node) out.push_back(number(item, what));
-    return out;
-  }
-  std::vector<std::string> names(const YAML::Node& node, const std::string& what) const {
-    if (!node.IsSequence()) fail(node, what + " must be a list of names");
-    std::vector<std::string> out;
-    for (const auto& item : node) out.push_back(text(item, what));
-    return out;
-  }
-  Rgba color(const YAML::Node& node, const std::string& what) const {
-    std::vector<double> v = numbers(node, what, 3, 4);
-    for (double c : v)
-      if (c < 0 || c > 1) fail(node, what + " components must lie in [0, 1]");
-    return Rgba{float(v[0]), float(v[1]), float(v[2]), v.size() == 4 ? float(v[3]) : 1.0f};
-  }
-
- private:
-  std::string source_;
-};
+Rgba read_color(const Reader& r, const YAML::Node& node, const std::string& what) {
+  std::vector<double> v = r.numbers(node, what, 3, 4);
+  for (double c : v)
+    if (c < 0 || c > 1) r.fail(node, what + " components must lie in [0, 1]");
+  return Rgba{float(v[0]), float(v[1]), float(v[2]), v.size() == 4 ? float(v[3]) : 1.0f};
+}
 
 Pose upright_pose(double x, double y, double z, double yaw) {
   Pose p = Pose::Identity();
@@ -241,7 +163,7 @@ FixedObject read_fixed(const Reader& r, const YAML::Node& n, const Table& table)
     o.shelf.levels = r.names(n["levels"], what + " levels");
   }
   if (!(o.size.x() > 0 && o.size.y() > 0 && o.size.z() > 0)) r.fail(n["size"], what + ": size must be positive");
-  if (n["color"]) o.color = r.color(n["color"], what + " color");
+  if (n["color"]) o.color = read_color(r, n["color"], what + " color");
   PlannedPosition p = read_position(r, n, what);
   if (!p.on.empty() && p.on != "table") r.fail(p.on_node, what + ": fixed objects stand on the table");
   const double z = p.has_z ? p.xyz.z() : table.top_z + 0.5 * o.size.z();
@@ -291,7 +213,7 @@ PendingMovable read_movable(const Reader& r, const YAML::Node& n, const GraspPol
     o.friction = r.number(n["friction"], what + " friction");
     if (o.friction <= 0) r.fail(n["friction"], what + ": friction must be positive");
   }
-  if (n["color"]) o.color = r.color(n["color"], what + " color");
+  if (n["color"]) o.color = read_color(r, n["color"], what + " color");
   if (n["features"]) o.features = read_features(r, n["features"]);
   if (n["grasps"]) o.grasps = read_grasps(r, n["grasps"], default_grasps);
   pm.position = read_position(r, n, what);
@@ -507,15 +429,7 @@ void write_rect(YAML::Emitter& out, const Region& g) {
 }  // namespace
 
 Problem load_problem_string(const std::string& yaml, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(SourceLocation{source_name, e.mark.is_null() ? 0 : e.mark.line + 1,
-                                    e.mark.is_null() ? 0 : e.mark.column + 1},
-                     "malformed YAML: " + e.msg);
-  }
-  return parse_problem(root, source_name);
+  return parse_problem(parse_yaml(yaml, source_name), source_name);
 }
 
 Problem load_problem_file(const std::string& path) {
