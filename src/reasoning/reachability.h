@@ -1,0 +1,58 @@
+// Reachability reasoning (R_rch, paper section 5): can the arm get to a grasp of an object where it stands,
+// collision-free? For one grasp: IK for the pre-grasp pose, the straight approach to the grasp and the
+// lift with the object in the hand, each waypoint collision-checked; what they touch is reported, movable
+// objects separately (the critical objects of isCrit).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/ik.h"
+#include "reasoning/contacts.h"
+#include "scene/grasps.h"
+
+namespace htamp::reasoning {
+
+struct MotionParams {
+  double step = 0.01;     // m between waypoints of straight TCP lines
+  double lift = 0.06;     // m the object is raised after the grasp (and lowered before a release)
+  int ik_attempts = 40;   // restarts for the grasp / pre-place IK
+  int ik_postures = 2;    // distinct IK postures tried per pose
+  int max_grasps = 20;    // grasps considered per object (the paper's 20 pre-grasp poses)
+  // Movable objects are shrunk by this much on every face in the reasoning and motion scenes: the hand
+  // may graze a neighbour by this much (the physics then nudges it by millimetres, well under what counts
+  // as disturbing it).
+  double object_shrink = 0.005;
+  // Objects farther than this (m, in x-y) from the object a pick or place query is about do not enter
+  // its cache key: moving them does not invalidate the answer.
+  double locality_radius = 0.35;
+  double finger_slack = 0.002;  // m per finger beyond half the object's width while approaching / releasing
+};
+
+// The per-finger opening the hand approaches (and leaves) an object with: half its width plus the slack,
+// at most the grasp's own opening.
+double approach_opening(const scene::Grasp& grasp, const MotionParams& params);
+
+// The geometric details of picking one object with one grasp.
+struct PickMotion {
+  bool kinematic = false;          // IK found the pre-grasp and followed approach and lift
+  ArmConfig pregrasp = ArmConfig::Zero();
+  std::vector<ArmConfig> approach; // pregrasp .. grasp (fingers open)
+  std::vector<ArmConfig> lift;     // grasp .. lifted (object held)
+  Contacts contacts;               // of the best posture found
+
+  bool free() const { return kinematic && contacts.free(); }
+};
+
+// The scene must hold the world of the query (apply_world); the object is `object` at world_T_object in it.
+// The scene's objects and the arm are left as they were.
+PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
+                       const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params, uint64_t seed);
+
+// The grasps worth trying for `arm` on an object at world_T_object, most natural first: those whose
+// approach points away from the arm's shoulder (the hand comes from the robot's side), at most max_grasps.
+// Indices into `grasps`.
+std::vector<int> candidate_grasps(Arm arm, const Pose& world_T_object, const std::vector<scene::Grasp>& grasps,
+                                  int max_grasps);
+
+}  // namespace htamp::reasoning

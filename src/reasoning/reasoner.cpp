@@ -1,0 +1,212 @@
+#include "reasoning/reasoner.h"
+
+#include <chrono>
+
+namespace htamp::reasoning {
+
+namespace {
+
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+collision::CollisionWorldOptions shrunk(double object_shrink) {
+  collision::CollisionWorldOptions o;
+  o.object_shrink = object_shrink;
+  return o;
+}
+
+Reasoner::Reasoner(const scene::Problem& problem, const geometry::RobotModel& robot, const MotionParams& params,
+                   uint64_t seed)
+    : problem_(problem),
+      params_(params),
+      seed_(seed),
+      scene_(scene::make_collision_scene(robot, problem, shrunk(params.object_shrink))),
+      ik_{geometry::IkSolver(robot, Arm::Left), geometry::IkSolver(robot, Arm::Right)} {
+  for (const scene::MovableObject& m : problem.movable) grasps_.push_back(scene::object_grasps(problem, m));
+}
+
+int Reasoner::object_index(const std::string& name) const {
+  for (size_t i = 0; i < problem_.movable.size(); ++i)
+    if (problem_.movable[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Reasoner::use_world(const WorldView& w) {
+  const uint64_t k = w.key();
+  if (any_applied_ && k == applied_) return;
+  apply_world(w, problem_, scene_);
+  applied_ = k;
+  any_applied_ = true;
+}
+
+const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
+  const QueryKey key{0, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
+  auto it = cache_.picks.find(key);
+  if (it != cache_.picks.end()) {
+    ++cache_.hits;
+    return it->second;
+  }
+  ++cache_.misses;
+  Stopwatch sw(stats_.seconds);
+  ++stats_.pick_queries;
+  WorldView w = w0;
+  w.poses[object] = at;
+  w.present[object] = true;
+  w.arm[geometry::arm_index(arm)] = home_config(arm);
+  use_world(w);
+  PickMotion m = pick_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_, seed_ ^ key.seed());
+  return cache_.picks.emplace(key, std::move(m)).first->second;
+}
+
+const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
+  const QueryKey key{1, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
+  auto it = cache_.places.find(key);
+  if (it != cache_.places.end()) {
+    ++cache_.hits;
+    return it->second;
+  }
+  ++cache_.misses;
+  Stopwatch sw(stats_.seconds);
+  ++stats_.place_queries;
+  WorldView w = w0;
+  w.poses[object] = at;
+  w.present[object] = true;
+  w.arm[geometry::arm_index(arm)] = home_config(arm);
+  use_world(w);
+  PlaceMotion m = place_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
+                               home_config(arm), seed_ ^ key.seed());
+  return cache_.places.emplace(key, std::move(m)).first->second;
+}
+
+ReachAnswer Reasoner::reach(const WorldView& w, Arm arm, int object, const Pose& at,
+                            const BlockerCost& cost, std::optional<int> only_grasp) {
+  ReachAnswer out;
+  std::vector<int> candidates =
+      only_grasp ? std::vector<int>{*only_grasp} : candidate_grasps(arm, at, grasps_[object], params_.max_grasps);
+  bool have = false;
+  double best = 0;
+  for (int g : candidates) {
+    const PickMotion& m = pick(w, arm, object, at, g);
+    if (!m.kinematic) continue;
+    out.kinematic = true;
+    if (m.free()) {
+      out.ok = true;
+      out.grasp = g;
+      out.blockers.clear();
+      return out;
+    }
+    if (m.contacts.hard) continue;
+    const double c = cost ? cost(m.contacts.movable) : static_cast<double>(m.contacts.movable.size());
+    if (!have || c < best) {
+      have = true;
+      best = c;
+      out.grasp = g;
+      out.blockers = m.contacts.movable;
+    }
+  }
+  return out;
+}
+
+Reasoner::DepthSearch Reasoner::depth_search(const WorldView& w) const {
+  DepthSearch ds;
+  ds.world = w;
+  return ds;
+}
+
+Reasoner::Blocked Reasoner::best_blocked(DepthSearch& ds, Arm arm, int object, const std::set<int>& fixed) {
+  Blocked best;
+  const Pose& at = ds.world.poses[object];
+  for (int g : candidate_grasps(arm, at, grasps_[object], params_.max_grasps)) {
+    const PickMotion& m = pick(ds.world, arm, object, at, g);
+    if (!m.kinematic || m.contacts.hard) continue;
+    int d = 0;
+    for (const std::string& name : m.contacts.movable) {
+      const int b = object_index(name);
+      const int db = (b < 0 || fixed.count(b)) ? kUnremovable : depth(ds, b, fixed);
+      d = std::max(d, db);
+      if (d >= kUnremovable) break;
+    }
+    const size_t n = m.contacts.movable.size();
+    if (best.grasp < 0 || d < best.depth || (d == best.depth && n < best.count)) {
+      best.depth = d;
+      best.count = n;
+      best.grasp = g;
+      best.blockers = m.contacts.movable;
+    }
+    if (n == 0) break;
+  }
+  return best;
+}
+
+int Reasoner::depth(DepthSearch& ds, int object, const std::set<int>& fixed) {
+  auto it = ds.memo.find(object);
+  if (it != ds.memo.end()) return it->second;
+  if (ds.open.count(object) || static_cast<int>(ds.open.size()) >= kMaxDepth) return kUnremovable;  // cycle / too deep
+  ds.open.insert(object);
+  int best = kUnremovable;
+  for (Arm arm : {Arm::Left, Arm::Right}) {
+    if (!arm_reach_.empty() && !arm_reach_[object][geometry::arm_index(arm)]) continue;
+    const Blocked b = best_blocked(ds, arm, object, fixed);
+    if (b.grasp < 0) continue;
+    const int d = b.count == 0 ? 0 : (b.depth >= kUnremovable ? kUnremovable : b.depth + 1);
+    best = std::min(best, d);
+    if (best == 0) break;
+  }
+  ds.open.erase(object);
+  ds.memo[object] = best;  // within one search (a cut cycle makes it an estimate)
+  return best;
+}
+
+int Reasoner::removal_depth(const WorldView& w, int object, const std::set<int>& fixed) {
+  DepthSearch ds = depth_search(w);
+  return depth(ds, object, fixed);
+}
+
+ReachAnswer Reasoner::reach_removable(const WorldView& w, Arm arm, int object, const Pose& at, const std::set<int>& fixed) {
+  ReachAnswer out;
+  WorldView placed = w;
+  placed.poses[object] = at;
+  placed.present[object] = true;
+  DepthSearch ds = depth_search(placed);
+  ds.open.insert(object);
+  const Blocked b = best_blocked(ds, arm, object, fixed);
+  out.grasp = b.grasp;
+  out.kinematic = b.grasp >= 0;
+  out.ok = b.grasp >= 0 && b.count == 0;
+  if (!out.ok) out.blockers = b.blockers;
+  return out;
+}
+
+TransferChoice Reasoner::transfer(const WorldView& w, Arm arm, int object, const Pose& from, const Pose& to,
+                                  std::optional<int> held_grasp) {
+  std::vector<int> candidates =
+      held_grasp ? std::vector<int>{*held_grasp} : candidate_grasps(arm, from, grasps_[object], params_.max_grasps);
+  // A held object needs no pick check: a stand-in that is always free.
+  static const PickMotion kHeld = [] {
+    PickMotion m;
+    m.kinematic = true;
+    return m;
+  }();
+  return choose_transfer_grasp(
+      candidates,
+      [&](int g) -> const PickMotion& { return held_grasp ? kHeld : pick(w, arm, object, from, g); },
+      [&](int g) -> const PlaceMotion& { return place(w, arm, object, to, g); });
+}
+
+PlacementResult Reasoner::placement(int object, const Pose& current, PlacementRequest request) {
+  Stopwatch sw(stats_.seconds);
+  ++stats_.placements;
+  request.seed ^= seed_ * 0x94D049BB133111EBull;
+  return sample_placement(problem_.movable[object], current, request);
+}
+
+}  // namespace htamp::reasoning

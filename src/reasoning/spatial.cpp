@@ -1,0 +1,39 @@
+#include "reasoning/spatial.h"
+
+#include "scene/random.h"
+
+namespace htamp::reasoning {
+
+PlacementResult sample_placement(const scene::MovableObject& object, const scene::Pose& current,
+                                 const PlacementRequest& r) {
+  PlacementResult out;
+  scene::SeededRandom rng(r.seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull);
+  scene::Pose rect = scene::Pose::Identity();
+  rect.translation() = Eigen::Vector3d(r.center.x(), r.center.y(), r.surface_z);
+  for (int i = 0; i < r.samples; ++i) {
+    scene::Pose p = current;
+    p.translation() = Eigen::Vector3d(rng.uniform(r.center.x() - 0.5 * r.size.x(), r.center.x() + 0.5 * r.size.x()),
+                                      rng.uniform(r.center.y() - 0.5 * r.size.y(), r.center.y() + 0.5 * r.size.y()),
+                                      r.surface_z + 0.5 * object.height());
+    const scene::UprightSolid s = scene::solid_at(object, p);
+    if (!scene::footprint_inside(s, rect, r.size, 0.0)) continue;
+    bool kept_out = false;
+    for (const auto& [c, radius] : r.keep_out)
+      if ((p.translation().head<2>() - c).norm() < radius) kept_out = true;
+    if (kept_out) continue;
+    bool clear = true;
+    for (const Occupant& o : r.occupied)
+      if (scene::footprints_overlap(s, o.solid, -r.gap)) {
+        out.colliders.insert(o.name);
+        clear = false;
+      }
+    if (!clear) continue;
+    out.ok = true;
+    out.pose = p;
+    out.colliders.clear();
+    return out;
+  }
+  return out;
+}
+
+}  // namespace htamp::reasoning

@@ -1,0 +1,42 @@
+// Spatial reasoning (R_sp, paper section 5): a placement for an object inside a region of a support surface,
+// its stable posture kept (upright, same yaw), not overlapping what is already there. The robot is not
+// considered (manipulation reasoning does that).
+#pragma once
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "scene/overlap.h"
+#include "scene/problem.h"
+
+namespace htamp::reasoning {
+
+struct Occupant {
+  std::string name;
+  scene::UprightSolid solid;
+};
+
+struct PlacementRequest {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  // the region rectangle on the surface, world x-y
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+  double surface_z = 0;                               // height of the support surface
+  std::vector<Occupant> occupied;                     // footprints to stay clear of
+  double gap = 0.02;                                  // at least this far from every occupant (m)
+  std::vector<std::pair<Eigen::Vector2d, double>> keep_out;  // discs (centre, radius) the centre avoids
+  int samples = 20;                                   // the paper's 20 sample poses
+  uint64_t seed = 0;
+};
+
+struct PlacementResult {
+  bool ok = false;
+  scene::Pose pose = scene::Pose::Identity();
+  std::set<std::string> colliders;  // occupants the rejected samples overlapped (when !ok)
+};
+
+// `current` is where the object stands now (its yaw is kept).
+PlacementResult sample_placement(const scene::MovableObject& object, const scene::Pose& current,
+                                 const PlacementRequest& request);
+
+}  // namespace htamp::reasoning

@@ -1,0 +1,159 @@
+#include "tamp/geometric_checker.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+namespace htamp::tamp {
+
+namespace {
+
+using geometry::Arm;
+
+Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
+
+}  // namespace
+
+int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
+                std::optional<int> held_grasp, bool* placed) {
+  if (placed) *placed = false;
+  const SlotParams& sp = ctx.slots.params();
+  const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
+  for (int attempt = 0; attempt < sp.attempts; ++attempt) {
+    const uint64_t seed = (static_cast<uint64_t>(object) << 40) ^ (static_cast<uint64_t>(slot) << 32) ^
+                          (round << 16) ^ (static_cast<uint64_t>(arm) << 8) ^ static_cast<uint64_t>(attempt);
+    const reasoning::PlacementResult p =
+        ctx.reasoner.placement(object, from, ctx.slots.request(object, slot, arm, seed));
+    if (!p.ok) continue;
+    if (placed) *placed = true;
+    const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
+    if (t.ok) {
+      ctx.slots.assign(object, slot, p.pose);
+      return t.grasp;
+    }
+  }
+  return -1;
+}
+
+GeometricChecker::GeometricChecker(HtampContext& context) : ctx_(context) {
+  for (const scene::Literal& l : context.problem.goal)
+    if (l.predicate == scene::Literal::Predicate::Holding) goal_objects_.insert(context.reasoner.object_index(l.args.at(1)));
+}
+
+task::RelaxedPlanCheck GeometricChecker::check(const task::State& s, const task::Evaluation& relaxed) {
+  ++stats_.checks;
+  for (int pass = 0;; ++pass) {
+    bool resampled = false;
+    task::RelaxedPlanCheck out = check_once(s, relaxed, pass < kResamplePasses, resampled);
+    if (!resampled) return out;
+  }
+}
+
+task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const task::Evaluation& relaxed,
+                                                    bool may_resample, bool& resampled) {
+  const TaskGeometry& g = ctx_.geometry;
+  const DecodedState d = g.decode(s);
+  WorldView world = ctx_.world_of(s, d);
+  const Realized* real = ctx_.realized_of(s);
+  task::RelaxedPlanCheck out;
+  std::map<int, int> carried;  // object -> the slot an earlier relaxed action carried it to
+
+  auto reject = [&](std::vector<std::optional<task::FactId>> facts, long& counter) {
+    for (const auto& f : facts)
+      if (f && !s.test(*f)) out.facts_to_add.push_back(*f);
+    if (std::getenv("HTAMP_DEBUG"))
+      for (task::FactId f : out.facts_to_add) std::fprintf(stderr, "  learn %s\n", g.task().fact_name(f).c_str());
+    if (out.facts_to_add.empty()) return false;
+    out.accepted = false;
+    ++stats_.rejections;
+    ++counter;
+    return true;
+  };
+
+  for (const auto& layer : relaxed.relaxed_plan.layers) {
+    for (task::ActionId a : layer) {
+      const ActionRef r = g.action(a);
+      if (r.kind == ActionRef::Kind::Move) {
+        const std::optional<Pose> at = ctx_.slots.pose(r.object, r.to_slot);
+        if (!at) continue;  // a slot nothing has been carried to yet: nothing to check
+        WorldView w = world;
+        w.poses[r.object] = *at;
+        w.present[r.object] = true;
+        const reasoning::ReachAnswer ans =
+            ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
+        if (ans.ok) continue;
+        if (!ans.blockers.empty()) {
+          // Blockers where the state has them are critical; blockers only the relaxed plan carried there
+          // say that their new place is bad: it is sampled again.
+          std::vector<std::optional<task::FactId>> facts;
+          std::vector<int> misplaced;
+          for (const std::string& name : ans.blockers) {
+            const int b = ctx_.reasoner.object_index(name);
+            auto c = carried.find(b);
+            if (c == carried.end()) facts.push_back(g.iscrit(b, r.object, r.to_slot, r.arm));
+            else misplaced.push_back(b);
+          }
+          if (reject(facts, stats_.iscrit)) return out;
+          if (!misplaced.empty() && may_resample) {
+            for (int b : misplaced) ctx_.slots.forget(b, carried[b]);
+            resampled = true;
+            return out;
+          }
+          std::vector<std::optional<task::FactId>> infeas;
+          for (int b : misplaced) infeas.push_back(g.infeas(b, carried[b]));
+          if (reject(infeas, stats_.infeas)) return out;
+          continue;  // nothing new to learn here: let the search find out
+        }
+        if (reject({g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)) return out;
+      } else if (r.kind == ActionRef::Kind::MoveHolding) {
+        const Pose from = ctx_.slots.pose(r.object, r.from_slot).value_or(world.poses[r.object]);
+        std::optional<int> held;
+        if (real && real->held[r.arm] == r.object) held = real->held_grasp[r.arm];
+        WorldView w = world;
+        w.poses[r.object] = from;
+        w.present[r.object] = !held.has_value();
+        std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
+        int grasp = -1;
+        if (!to) {
+          bool placed = false;
+          grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed);
+          if (grasp < 0) {
+            // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
+            if (placed ? reject({g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)
+                       : reject({g.infeas(r.object, r.to_slot)}, stats_.infeas))
+              return out;
+            continue;
+          }
+          to = ctx_.slots.pose(r.object, r.to_slot);
+        } else {
+          reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
+          if (!t.ok && held && d.slot[r.object] != r.to_slot) {
+            // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
+            t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);
+            t.ok = t.grasp >= 0;
+            if (t.ok) to = ctx_.slots.pose(r.object, r.to_slot);
+          }
+          if (!t.ok) {
+            std::vector<std::optional<task::FactId>> facts;
+            for (const std::string& b : t.blockers)
+              if (b != ctx_.problem.movable[r.object].name)
+                facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
+            if (reject(facts, stats_.iscrit)) return out;
+            if (reject({g.infeas(r.object, r.to_slot)}, stats_.infeas)) return out;
+            continue;
+          }
+          grasp = t.grasp;
+        }
+        ctx_.transfer_grasp[{r.object, r.from_slot, r.arm}] = grasp;
+        // The relaxed world in which the object was carried there.
+        world.poses[r.object] = *to;
+        world.present[r.object] = true;
+        carried[r.object] = r.to_slot;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace htamp::tamp

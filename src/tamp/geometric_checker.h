@@ -1,0 +1,42 @@
+// The geometric heuristic of HTAMP (paper section 6, Alg. 2, with Alg. 1 for each action): a
+// RelaxedPlanChecker that walks FF's relaxed plan layer by layer in a relaxed world (the state's geometry,
+// objects that earlier relaxed actions carried away standing where they were carried), and asks the
+// reasoner about every Move (reachability: a collision-free grasp) and MoveHolding (spatial: a placement;
+// manipulation: a grasp valid at both ends). On the first failure it names the facts to add: isCrit(o, Q)
+// for the movable objects in the way, else UnReach(arm, Q), or Infeas(Pos, o) when no placement works.
+#pragma once
+
+#include <set>
+
+#include "tamp/hybrid_context.h"
+#include "task/checked_heuristic.h"
+
+namespace htamp::tamp {
+
+struct CheckerStats {
+  long checks = 0, rejections = 0, iscrit = 0, unreach = 0, infeas = 0;
+};
+
+class GeometricChecker : public task::RelaxedPlanChecker {
+ public:
+  explicit GeometricChecker(HtampContext& context);
+  task::RelaxedPlanCheck check(const task::State& s, const task::Evaluation& relaxed) override;
+  const CheckerStats& stats() const { return stats_; }
+
+ private:
+  static constexpr int kResamplePasses = 4;  // relaxed-plan checks redone after resampling bad slots
+  task::RelaxedPlanCheck check_once(const task::State& s, const task::Evaluation& relaxed, bool may_resample,
+                                    bool& resampled);
+
+  HtampContext& ctx_;
+  CheckerStats stats_;
+  std::set<int> goal_objects_;  // objects the goal holds
+};
+
+// Samples a slot's pose for `object` carried by `arm` so that the transfer from `from` works (spatial then
+// manipulation reasoning, up to SlotParams::attempts times); assigns it on success. Shared with the lazy
+// motion planner. Returns the transfer grasp, or -1; `placed` (optional): spatial reasoning found a place.
+int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
+                std::optional<int> held_grasp, bool* placed = nullptr);
+
+}  // namespace htamp::tamp

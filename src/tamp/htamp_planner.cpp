@@ -1,0 +1,183 @@
+#include "tamp/htamp_planner.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "sim/problem_hash.h"
+#include "tamp/geometric_checker.h"
+#include "task/checked_heuristic.h"
+#include "task/ff_heuristic.h"
+#include "task/enforced_hill_climbing.h"
+#include "task/ff_planner.h"
+#include "task/successor.h"
+
+namespace htamp::tamp {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+uint64_t trial_seed(uint64_t seed, int trial) {
+  uint64_t h = seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(trial) * 0xBF58476D1CE4E5B9ull + 1;
+  h ^= h >> 31;
+  return h;
+}
+
+}  // namespace
+
+const char* status_name(HtampResult::Status s) {
+  switch (s) {
+    case HtampResult::Status::Solved:
+      return "solved";
+    case HtampResult::Status::NoPlan:
+      return "no-plan";
+    case HtampResult::Status::Timeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+std::vector<std::array<bool, 2>> arm_reach(const scene::Problem& problem, const geometry::RobotModel& robot,
+                                           const reasoning::MotionParams& params) {
+  const geometry::IkSolver ik[2] = {geometry::IkSolver(robot, geometry::Arm::Left),
+                                    geometry::IkSolver(robot, geometry::Arm::Right)};
+  std::vector<std::array<bool, 2>> out;
+  for (const scene::MovableObject& m : problem.movable) {
+    const std::vector<scene::Grasp> grasps = scene::object_grasps(problem, m);
+    std::array<bool, 2> r{false, false};
+    for (int a = 0; a < 2 && true; ++a) {
+      const geometry::Arm arm = a == 0 ? geometry::Arm::Left : geometry::Arm::Right;
+      for (int gi : reasoning::candidate_grasps(arm, m.pose, grasps, 8)) {
+        geometry::IkRequest req;
+        req.target = m.pose * grasps[gi].object_T_tcp;
+        req.preferred = reasoning::home_config(arm);
+        req.max_attempts = 6;
+        req.seed = 17 + static_cast<uint64_t>(gi);
+        (void)params;
+        if (ik[a].solve(req).ok()) {
+          r[a] = true;
+          break;
+        }
+      }
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotModel& robot, const HtampOptions& options) {
+  const auto t0 = Clock::now();
+  HtampResult result;
+  task::Deadline deadline(options.timeout);
+
+  SymbolicOptions so;
+  so.domain_file = options.domain_file;
+  so.away_slots = options.away_slots;
+  const auto tg = Clock::now();
+  const std::vector<std::array<bool, 2>> reaches = arm_reach(problem, robot, options.motion);
+  const SymbolicTask symbolic = build_symbolic_task(problem, reaches, so);
+  result.times.grounding = since(tg);
+  const TaskGeometry geometry(symbolic);
+  const task::Task& task = symbolic.task;
+  result.facts = task.num_facts();
+  result.actions = task.num_actions();
+
+  for (int trial = 0; trial < options.max_trials; ++trial) {
+    if (deadline.expired()) {
+      result.status = HtampResult::Status::Timeout;
+      break;
+    }
+    result.trials = trial + 1;
+    const uint64_t seed = trial_seed(options.seed, trial);
+    reasoning::Reasoner reasoner(problem, robot, options.motion, seed);
+    reasoner.set_arm_reach(reaches);
+    SlotTable slots(geometry, problem, options.slots);
+    HtampContext ctx{problem, geometry, reasoner, slots, {}, {}};
+    GeometricChecker checker(ctx);
+    task::FfHeuristic ff(task);
+    task::CheckedRelaxedPlanHeuristic heuristic(task, ff, checker, options.max_updates);
+    const task::State start = task::initial_state(task);
+    MotionSettings ms = options.rrt;
+    ms.seed = seed;
+    LazyMotionValidator validator(ctx, robot, start, ms);
+
+    // Alg. 3: enforced hill-climbing; when it gets stuck, a new trial with freshly sampled geometry. The
+    // last trial falls back to FF's complete best-first search.
+    task::PlannerResult pr;
+    if (trial + 1 < options.max_trials) {
+      task::EhcOptions eo;
+      eo.deadline = deadline;
+      eo.validator = &validator;
+      eo.max_plateau_evaluations = options.max_plateau_evaluations;
+      pr.result = task::enforced_hill_climbing(task, heuristic, start, eo);
+    } else {
+      task::PlannerOptions po;
+      po.deadline = deadline;
+      po.validator = &validator;
+      pr = task::plan_with_ff_strategy(task, heuristic, start, po);
+    }
+    result.evaluated += pr.result.statistics.evaluated;
+    result.expanded += pr.result.statistics.expanded;
+    result.rejected_transitions += pr.result.statistics.rejected_transitions;
+    result.heuristic_rejections += checker.stats().rejections;
+    result.cache_hits += reasoner.cache().hits;
+    result.cache_misses += reasoner.cache().misses;
+    result.times.reasoning += reasoner.stats().seconds;
+    result.times.motion += validator.stats().rrt_seconds;
+
+    if (pr.result.status == task::SearchStatus::Timeout) {
+      result.status = HtampResult::Status::Timeout;
+      result.message = "time limit reached in trial " + std::to_string(trial + 1);
+      break;
+    }
+    if (pr.result.status != task::SearchStatus::Solved) {
+      result.message = std::string("trial ") + std::to_string(trial + 1) + ": search " + task::to_string(pr.result.status);
+      continue;
+    }
+
+    // Replay the plan through the validator's records: the hybrid plan.
+    sim::HybridPlan plan;
+    plan.problem = {problem.name, sim::problem_hash(problem)};
+    plan.initial.arm[0] = std::vector<double>(problem.start.left.begin(), problem.start.left.end());
+    plan.initial.arm[1] = std::vector<double>(problem.start.right.begin(), problem.start.right.end());
+    task::State s = start;
+    bool complete = true;
+    int index = 0;
+    std::vector<std::string> names;
+    for (task::ActionId a : pr.result.plan) {
+      const std::vector<sim::PlanStep>* steps = validator.steps(s, a);
+      if (!steps) {
+        complete = false;
+        break;
+      }
+      if (!task.actions[a].auxiliary) {
+        for (sim::PlanStep st : *steps) {
+          st.action_index = index;
+          plan.steps.push_back(std::move(st));
+        }
+        names.push_back(task.action_name(a));
+        ++index;
+      }
+      s = task::apply(task, s, a);
+    }
+    if (!complete) {
+      result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
+      continue;
+    }
+    sim::PlanStep hold;
+    hold.kind = sim::StepKind::Wait;
+    hold.duration = 0.5;
+    plan.steps.push_back(hold);
+    result.status = HtampResult::Status::Solved;
+    result.plan = std::move(names);
+    result.hybrid = std::move(plan);
+    result.message.clear();
+    break;
+  }
+  result.times.total = since(t0);
+  result.times.task = std::max(0.0, result.times.total - result.times.grounding - result.times.reasoning - result.times.motion);
+  return result;
+}
+
+}  // namespace htamp::tamp

@@ -1,0 +1,58 @@
+// HTAMP end to end (paper Alg. 3): the symbolic task of the problem, FF's search (enforced hill-climbing,
+// best-first fall-back) guided by the geometric heuristic (Alg. 2), motions planned lazily for the
+// committed actions, restarts with freshly sampled geometry when a trial fails, and the hybrid plan —
+// symbolic actions with their joint trajectories — for the MuJoCo executor (htamp-plan v1).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "geometry/robot_model.h"
+#include "reasoning/reachability.h"
+#include "scene/problem.h"
+#include "sim/plan.h"
+#include "tamp/hybrid_context.h"
+#include "tamp/lazy_motion.h"
+
+namespace htamp::tamp {
+
+struct HtampOptions {
+  uint64_t seed = 1;            // every random choice of every trial derives from it
+  double timeout = 60;          // s for everything (0: none)
+  int max_trials = 5;           // restarts with resampled geometry (Alg. 3's Max)
+  int max_updates = 20;         // state updates per heuristic evaluation (Alg. 2's Max)
+  int away_slots = 2;           // places per object to put it out of the way
+  long max_plateau_evaluations = 400;  // a trial's hill-climbing gives up on larger plateaus
+  std::string domain_file;      // default: domains/tabletop/htamp-domain.pddl
+  reasoning::MotionParams motion;
+  SlotParams slots;
+  MotionSettings rrt;           // its seed is set per trial
+};
+
+struct HtampTimes {
+  double grounding = 0, task = 0, reasoning = 0, motion = 0, total = 0;
+};
+
+struct HtampResult {
+  enum class Status { Solved, NoPlan, Timeout };
+  Status status = Status::NoPlan;
+  std::string message;
+  std::vector<std::string> plan;     // symbolic actions
+  sim::HybridPlan hybrid;
+  HtampTimes times;
+  int trials = 0;
+  long evaluated = 0, expanded = 0, rejected_transitions = 0;
+  long heuristic_rejections = 0, cache_hits = 0, cache_misses = 0;
+  int facts = 0, actions = 0;
+};
+
+const char* status_name(HtampResult::Status s);  // "solved" / "no-plan" / "timeout"
+
+// Which arms reach each movable object at all (IK of some grasp, collisions ignored).
+std::vector<std::array<bool, 2>> arm_reach(const scene::Problem& problem, const geometry::RobotModel& robot,
+                                           const reasoning::MotionParams& params);
+
+HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotModel& robot, const HtampOptions& options);
+
+}  // namespace htamp::tamp

@@ -1,0 +1,67 @@
+#include "tamp/hybrid_context.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/overlap.h"
+
+namespace htamp::tamp {
+
+SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params)
+    : geometry_(geometry), problem_(problem), params_(params) {
+  for (int o = 0; o < geometry.num_objects(); ++o) {
+    poses_.emplace_back(geometry.symbolic().objects[o].slots.size());
+    poses_[o][0] = problem.movable[o].pose;
+  }
+  for (const scene::Literal& l : problem.goal)
+    if (l.predicate == scene::Literal::Predicate::Holding)
+      if (const scene::MovableObject* m = problem.find_movable(l.args.at(1)))
+        keep_out_.push_back(m->pose.translation().head<2>());
+}
+
+reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed) const {
+  reasoning::PlacementRequest r;
+  const Slot& s = geometry_.symbolic().objects[object].slots[slot];
+  r.surface_z = problem_.table.top_z;
+  if (s.kind == Slot::Kind::Goal) {
+    const scene::Region* region = problem_.find_region(s.region);
+    r.center = region->pose.translation().head<2>();
+    r.size = region->size;
+    r.surface_z = region->pose.translation().z();
+  } else {
+    const double sign = arm == 0 ? 1.0 : -1.0;
+    const double y0 = -params_.y_inner * sign, y1 = params_.y_outer * sign;
+    r.center = Eigen::Vector2d(0.5 * (params_.x_min + params_.x_max), 0.5 * (y0 + y1));
+    r.size = Eigen::Vector2d(params_.x_max - params_.x_min, std::abs(y1 - y0));
+    for (const Eigen::Vector2d& c : keep_out_) r.keep_out.emplace_back(c, params_.keep_out_radius);
+  }
+  r.gap = params_.gap;
+  r.samples = params_.samples;
+  r.seed = seed;
+  for (int o = 0; o < geometry_.num_objects(); ++o) {
+    if (o == object) continue;
+    for (const auto& p : poses_[o])
+      if (p) r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *p)});
+  }
+  return r;
+}
+
+const Realized* HtampContext::realized_of(const task::State& s) const {
+  auto it = realized.find(geometry.key(s));
+  return it == realized.end() ? nullptr : &it->second;
+}
+
+WorldView HtampContext::world_of(const task::State& s, const DecodedState& d) const {
+  if (const Realized* r = realized_of(s)) return r->world;
+  WorldView w;
+  for (int o = 0; o < geometry.num_objects(); ++o) {
+    std::optional<Pose> p = d.slot[o] >= 0 ? slots.pose(o, d.slot[o]) : std::nullopt;
+    w.poses.push_back(p ? *p : problem.movable[o].pose);
+    w.present.push_back(p.has_value());
+  }
+  w.arm[0] = reasoning::home_config(geometry::Arm::Left);
+  w.arm[1] = reasoning::home_config(geometry::Arm::Right);
+  return w;
+}
+
+}  // namespace htamp::tamp

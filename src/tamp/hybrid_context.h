@@ -1,0 +1,73 @@
+// What the geometric heuristic and the lazy motion planner share during one HTAMP trial: the problem, the
+// task's geometry links, the reasoner (with its cache), the slot poses sampled so far, and the realized
+// geometry of the states on the committed path (the hybrid states of Def. 4: arm configurations from
+// real motions, the grasp each arm holds with).
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "reasoning/reasoner.h"
+#include "tamp/task_geometry.h"
+
+namespace htamp::tamp {
+
+using reasoning::ArmConfig;
+using reasoning::Pose;
+using reasoning::WorldView;
+
+struct Realized {
+  WorldView world;                          // held objects absent (their pose: where they were / go)
+  std::array<int, 2> held{-1, -1};          // object per arm
+  std::array<int, 2> held_grasp{-1, -1};    // grasp index per arm
+  std::array<int, 2> pending_grasp{-1, -1}; // after Move: the grasp the arm is positioned for
+};
+
+struct SlotParams {
+  double gap = 0.025;                 // placement clearance to every other object's slots (m)
+  double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free)
+  double x_min = 0.26, x_max = 0.58;  // away slots, world x
+  double y_inner = 0.0, y_outer = 0.48;   // away slots, |y| band on the arm's own side
+  int samples = 40;                   // placement samples per attempt
+  int attempts = 8;                   // placement + manipulation tries (Alg. 1's Max)
+};
+
+class SlotTable {
+ public:
+  SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params);
+  std::optional<Pose> pose(int object, int slot) const { return poses_[object][slot]; }
+  void assign(int object, int slot, const Pose& pose) { poses_[object][slot] = pose; }
+  void forget(int object, int slot) { poses_[object][slot].reset(); }
+  // How often the slot has been sampled (each sampling round draws other samples).
+  int next_round(int object, int slot) { return rounds_[{object, slot}]++; }
+  // The spatial-reasoning request for a slot placed by `arm`: its region, and every other object's
+  // slots as occupants (so any two slots of different objects are disjoint: no state can collide).
+  reasoning::PlacementRequest request(int object, int slot, int arm, uint64_t seed) const;
+  const SlotParams& params() const { return params_; }
+
+ private:
+  const TaskGeometry& geometry_;
+  const scene::Problem& problem_;
+  SlotParams params_;
+  std::vector<std::vector<std::optional<Pose>>> poses_;
+  std::vector<Eigen::Vector2d> keep_out_;
+  std::map<std::pair<int, int>, int> rounds_;
+};
+
+struct HtampContext {
+  const scene::Problem& problem;
+  const TaskGeometry& geometry;
+  reasoning::Reasoner& reasoner;
+  SlotTable& slots;
+  std::map<std::vector<uint64_t>, Realized> realized;  // by TaskGeometry::key
+  // The grasp the heuristic found good for carrying an object from a slot by an arm: [object][slot][arm].
+  std::map<std::array<int, 3>, int> transfer_grasp;
+
+  // The world of a state: its realized one if on the committed path, else from the slots (arms at home).
+  WorldView world_of(const task::State& s, const DecodedState& d) const;
+  const Realized* realized_of(const task::State& s) const;
+};
+
+}  // namespace htamp::tamp

@@ -1,0 +1,332 @@
+#include "tamp/lazy_motion.h"
+
+#include <chrono>
+#include <set>
+#include <cstdio>
+#include <cstdlib>
+
+#include "sim/path_timing.h"
+#include "tamp/geometric_checker.h"
+
+namespace htamp::tamp {
+
+namespace {
+
+using geometry::Arm;
+using reasoning::ArmConfig;
+
+Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
+
+constexpr int kMoveGraspTries = 4;  // free grasps tried for a Move before it is refused
+constexpr int kSlotResamples = 3;   // new placements tried for a MoveHolding before it is refused
+sim::PlanArm plan_arm(int a) { return a == 0 ? sim::PlanArm::Left : sim::PlanArm::Right; }
+
+std::vector<std::vector<double>> rows(const std::vector<ArmConfig>& path) {
+  std::vector<std::vector<double>> out;
+  for (const ArmConfig& q : path) out.emplace_back(q.data(), q.data() + q.size());
+  return out;
+}
+
+sim::PlanStep trajectory(int arm, const std::vector<ArmConfig>& path, double speed, const std::string& label,
+                         const std::string& object) {
+  sim::PathTimingLimits limits;
+  limits.max_joint_speed = speed;
+  sim::PlanStep s = sim::timed_trajectory(plan_arm(arm), rows(path), limits);
+  s.action = label;
+  s.object = object;
+  return s;
+}
+
+sim::PlanStep gripper(int arm, sim::GripperCommand cmd, std::optional<double> opening, double duration,
+                      const std::string& label, const std::string& object) {
+  sim::PlanStep s;
+  s.kind = sim::StepKind::Gripper;
+  s.arm = plan_arm(arm);
+  s.command = cmd;
+  s.opening = opening;
+  s.duration = duration;
+  s.action = label;
+  s.object = object;
+  return s;
+}
+
+}  // namespace
+
+LazyMotionValidator::LazyMotionValidator(HtampContext& context, const geometry::RobotModel& robot,
+                                         const task::State& initial, const MotionSettings& settings)
+    : ctx_(context), settings_(settings), scene_(scene::make_collision_scene(robot, context.problem, reasoning::shrunk(context.reasoner.params().object_shrink))) {
+  Realized r;
+  r.world = reasoning::initial_world(context.problem);
+  ctx_.realized[ctx_.geometry.key(initial)] = r;
+}
+
+const std::vector<sim::PlanStep>* LazyMotionValidator::steps(const task::State& from, task::ActionId action) const {
+  auto it = steps_.find({ctx_.geometry.key(from), action});
+  return it == steps_.end() ? nullptr : &it->second;
+}
+
+void LazyMotionValidator::prepare_scene(const Realized& r) {
+  reasoning::apply_world(r.world, ctx_.problem, scene_);
+  for (int a = 0; a < 2; ++a) {
+    const Arm arm = arm_of(a);
+    if (r.held[a] >= 0) {
+      const scene::Grasp& g = ctx_.reasoner.grasps(r.held[a])[r.held_grasp[a]];
+      scene_.world.set_arm(arm, r.world.arm[a], 0.5 * g.width);
+      const collision::ObjectId id = scene_.id(ctx_.problem.movable[r.held[a]].name);
+      scene_.world.set_object_pose(id, scene_.world.tcp_pose(arm) * g.object_T_tcp.inverse());
+      scene_.world.attach(id, arm, g.object_T_tcp.inverse());
+    } else if (r.pending_grasp[a] >= 0) {
+      scene_.world.set_arm(arm, r.world.arm[a], geometry::yumi::kFingerStroke);
+    } else {
+      scene_.world.set_arm(arm, r.world.arm[a], geometry::yumi::kHomeGripper);
+    }
+  }
+}
+
+std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free(const Realized& r, int arm, const ArmConfig& goal,
+                                                                     std::vector<std::string>& blockers,
+                                                                     bool& robot_blocked) {
+  // The same query in the same world has the same answer: ask once.
+  WorldView key_world = r.world;
+  RrtKey key{arm, key_world.key(), {}, {}, {r.held[0], r.held[1], r.held_grasp[0], r.held_grasp[1]}};
+  for (int k = 0; k < geometry::kArmDof; ++k) {
+    key.start[k] = std::llround(r.world.arm[arm][k] * 1e4);
+    key.goal[k] = std::llround(goal[k] * 1e4);
+  }
+  auto hit = rrt_cache_.find(key);
+  if (hit != rrt_cache_.end()) {
+    blockers = hit->second.blockers;
+    robot_blocked = hit->second.robot;
+    return hit->second.path;
+  }
+  auto answer = plan_free_uncached(r, arm, goal, blockers, robot_blocked);
+  rrt_cache_[key] = RrtAnswer{answer, blockers, robot_blocked};
+  return answer;
+}
+
+std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free_uncached(const Realized& r, int arm,
+                                                                              const ArmConfig& goal,
+                                                                              std::vector<std::string>& blockers,
+                                                                              bool& robot_blocked) {
+  prepare_scene(r);
+  motion::ArmMotionPlanner planner(scene_.world);
+  motion::MotionQuery q;
+  q.arm = arm_of(arm);
+  q.start = r.world.arm[arm];
+  q.goal = goal;
+  q.seed = settings_.seed * 7919 + static_cast<uint64_t>(stats_.rrt_queries);
+  q.time_budget = settings_.time_budget;
+  ++stats_.rrt_queries;
+  const auto t0 = std::chrono::steady_clock::now();
+  const motion::MotionPlan p = planner.plan(q);
+  stats_.rrt_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (p.ok()) return p.path;
+  ++stats_.rrt_failures;
+  if (std::getenv("HTAMP_DEBUG"))
+    std::fprintf(stderr, "  rrt %s: %s\n", motion::motion_status_name(p.status), p.message.c_str());
+  robot_blocked = p.robot_hits > 0 || p.endpoint_report.robot;
+  // An endpoint in collision names exactly what it touches; a search that ran out of time only hints at
+  // what was in the way: its most hit movable object, if any.
+  for (const std::string& n : motion::blocking_names(scene_.world, p)) {
+    if (ctx_.reasoner.object_index(n) < 0) continue;
+    blockers.push_back(n);
+    if (!p.endpoint_report.collision) break;
+  }
+  return std::nullopt;
+}
+
+LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, const ActionRef& a, const std::string& label) {
+  Outcome out;
+  out.next = r;
+  const TaskGeometry& g = ctx_.geometry;
+  reasoning::Reasoner& rs = ctx_.reasoner;
+  const Arm arm = arm_of(a.arm);
+  auto crit_or_unreach = [&](const std::vector<std::string>& blockers, int object, int slot) {
+    for (const std::string& b : blockers) {
+      const int bo = rs.object_index(b);
+      if (bo != object) out.facts.push_back(g.iscrit(bo, object, slot, a.arm));
+    }
+    if (out.facts.empty()) out.facts.push_back(g.unreach(a.arm, object, slot));
+  };
+
+  switch (a.kind) {
+    case ActionRef::Kind::Move: {
+      const std::optional<Pose> at = ctx_.slots.pose(a.object, a.to_slot);
+      if (!at) {
+        out.facts.push_back(g.unreach(a.arm, a.object, a.to_slot));
+        return out;
+      }
+      WorldView w = r.world;
+      w.poses[a.object] = *at;
+      w.present[a.object] = true;
+      // The grasp the heuristic found for carrying the object first, then the other free ones, until one
+      // has a motion.
+      std::vector<int> order;
+      auto tg = ctx_.transfer_grasp.find({a.object, a.to_slot, a.arm});
+      if (tg != ctx_.transfer_grasp.end()) order.push_back(tg->second);
+      for (int gi : reasoning::candidate_grasps(arm, *at, rs.grasps(a.object), rs.params().max_grasps))
+        if (order.empty() || gi != order.front()) order.push_back(gi);
+      int grasp = -1, tried = 0;
+      std::optional<std::vector<ArmConfig>> path;
+      std::set<std::string> blockers;
+      bool robot = false;
+      for (int gi : order) {
+        const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, gi);
+        if (!pm.kinematic || pm.contacts.hard) continue;
+        if (!pm.free()) {
+          if (tried == 0) blockers.insert(pm.contacts.movable.begin(), pm.contacts.movable.end());
+          continue;
+        }
+        if (++tried > kMoveGraspTries) break;
+        std::vector<std::string> b;
+        path = plan_free(r, a.arm, pm.pregrasp, b, robot);
+        if (path) {
+          grasp = gi;
+          break;
+        }
+        if (tried == 1) blockers = {b.begin(), b.end()};
+      }
+      if (!path) {
+        crit_or_unreach({blockers.begin(), blockers.end()}, a.object, a.to_slot);
+        return out;
+      }
+      const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, grasp);
+      const scene::Grasp& gr = rs.grasps(a.object)[grasp];
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::approach_opening(gr, rs.params()), 0.4, label, ""));
+      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+      out.next.world.arm[a.arm] = pm.pregrasp;
+      out.next.pending_grasp[a.arm] = grasp;
+      break;
+    }
+    case ActionRef::Kind::Retreat: {
+      std::vector<std::string> blockers;
+      bool robot = false;
+      auto path = plan_free(r, a.arm, reasoning::home_config(arm), blockers, robot);
+      if (!path) return out;  // nothing to learn: the transition is forbidden
+      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+      out.next.world.arm[a.arm] = reasoning::home_config(arm);
+      out.next.pending_grasp[a.arm] = -1;
+      break;
+    }
+    case ActionRef::Kind::Pickup: {
+      const int grasp = r.pending_grasp[a.arm];
+      const std::optional<Pose> at = ctx_.slots.pose(a.object, a.from_slot);
+      if (grasp < 0 || !at) return out;
+      WorldView w = r.world;
+      w.poses[a.object] = *at;
+      w.present[a.object] = true;
+      const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, grasp);
+      if (!pm.free()) {
+        crit_or_unreach({pm.contacts.movable.begin(), pm.contacts.movable.end()}, a.object, a.from_slot);
+        return out;
+      }
+      const std::string& name = ctx_.problem.movable[a.object].name;
+      out.steps.push_back(trajectory(a.arm, pm.approach, settings_.slow_joint_speed, label, ""));
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Close, std::nullopt, 0.6, label, name));
+      out.steps.push_back(trajectory(a.arm, pm.lift, settings_.slow_joint_speed, label, name));
+      out.next.world.arm[a.arm] = pm.lift.back();
+      out.next.world.present[a.object] = false;
+      out.next.held[a.arm] = a.object;
+      out.next.held_grasp[a.arm] = grasp;
+      out.next.pending_grasp[a.arm] = -1;
+      break;
+    }
+    case ActionRef::Kind::MoveHolding: {
+      const int grasp = r.held_grasp[a.arm];
+      if (grasp < 0) return out;
+      // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled.
+      std::optional<std::vector<ArmConfig>> path;
+      const reasoning::PlaceMotion* place = nullptr;
+      std::set<std::string> blockers;
+      bool placed = true;
+      for (int attempt = 0; attempt <= kSlotResamples && !path; ++attempt) {
+        std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
+        if (!to || attempt > 0) {
+          if (sample_slot(ctx_, r.world, a.arm, a.object, a.to_slot, r.world.poses[a.object], grasp, &placed) < 0) break;
+          to = ctx_.slots.pose(a.object, a.to_slot);
+        }
+        const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
+        if (!pl.free()) {
+          if (attempt == 0) blockers.insert(pl.contacts.movable.begin(), pl.contacts.movable.end());
+          continue;
+        }
+        std::vector<std::string> b;
+        bool robot = false;
+        path = plan_free(r, a.arm, pl.above, b, robot);
+        place = &pl;
+      }
+      if (!path) {
+        for (const std::string& b : blockers)
+          if (rs.object_index(b) != a.object) out.facts.push_back(g.iscrit(rs.object_index(b), a.object, a.to_slot, a.arm));
+        out.facts.push_back(placed ? g.unreach(a.arm, a.object, a.to_slot) : g.infeas(a.object, a.to_slot));
+        return out;
+      }
+      const reasoning::PlaceMotion& pl = *place;
+      const Pose to = *ctx_.slots.pose(a.object, a.to_slot);
+      const std::string& name = ctx_.problem.movable[a.object].name;
+      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, name));
+      out.steps.push_back(trajectory(a.arm, pl.descend, settings_.slow_joint_speed, label, name));
+      out.next.world.arm[a.arm] = pl.descend.back();
+      out.next.world.poses[a.object] = to;
+      break;
+    }
+    case ActionRef::Kind::PutDown: {
+      const int grasp = r.held_grasp[a.arm];
+      const std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
+      if (grasp < 0 || !to) return out;
+      const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
+      if (pl.retreat.empty()) return out;
+      const std::string& name = ctx_.problem.movable[a.object].name;
+      Realized placed = r;
+      placed.world.poses[a.object] = *to;
+      placed.world.present[a.object] = true;
+      placed.held[a.arm] = -1;
+      placed.held_grasp[a.arm] = -1;
+      placed.world.arm[a.arm] = pl.retreat.back();
+      std::vector<std::string> blockers;
+      bool robot = false;
+      auto path = plan_free(placed, a.arm, reasoning::home_config(arm), blockers, robot);
+      if (!path) return out;
+      const scene::Grasp& gr = rs.grasps(a.object)[grasp];
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::approach_opening(gr, rs.params()), 0.5, label, name));
+      out.steps.push_back(trajectory(a.arm, pl.retreat, settings_.slow_joint_speed, label, ""));
+      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+      out.next = placed;
+      out.next.world.arm[a.arm] = reasoning::home_config(arm);
+      break;
+    }
+    case ActionRef::Kind::Other:
+      break;
+  }
+  out.ok = true;
+  return out;
+}
+
+task::TransitionCheck LazyMotionValidator::check(const task::State& from, task::ActionId action, const task::State& to) {
+  ++stats_.transitions;
+  task::TransitionCheck out;
+  const std::vector<uint64_t> key = ctx_.geometry.key(from);
+  auto it = ctx_.realized.find(key);
+  if (it == ctx_.realized.end()) {
+    out.accepted = false;  // not on a committed path: cannot be realized (should not happen)
+    ++stats_.refused;
+    return out;
+  }
+  const Realized r = it->second;
+  Outcome o = realize(r, ctx_.geometry.action(action), ctx_.geometry.task().action_name(action));
+  if (std::getenv("HTAMP_DEBUG")) std::fprintf(stderr, "validate %s: %s\n", ctx_.geometry.task().action_name(action).c_str(), o.ok ? "ok" : "refused");
+  if (!o.ok) {
+    out.accepted = false;
+    for (const auto& f : o.facts)
+      if (f && !from.test(*f)) out.facts_to_add.push_back(*f);
+    if (std::getenv("HTAMP_DEBUG"))
+      for (task::FactId f : out.facts_to_add) std::fprintf(stderr, "  motion learns %s\n", ctx_.geometry.task().fact_name(f).c_str());
+    ++stats_.refused;
+    return out;
+  }
+  ctx_.realized[ctx_.geometry.key(to)] = o.next;
+  steps_[{key, action}] = std::move(o.steps);
+  return out;
+}
+
+}  // namespace htamp::tamp

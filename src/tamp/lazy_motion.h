@@ -1,0 +1,83 @@
+// Lazy motion planning (paper section 7, Alg. 3): only the actions the search commits to are turned into
+// motions, in the realized world of the committed path (real arm configurations, the grasp held). Move and
+// MoveHolding get an RRT-Connect path to the configuration the reasoner finds; PickUp and PutDown their
+// straight approach, lift, descent and retreat (PutDown then returns the arm home). A failure refuses the
+// transition with facts for the source state — isCrit(o, Q') for movable objects in the way, else
+// UnReach(arm, Q') (Infeas(Pos', o) for a placement that no longer works) — and the search resumes.
+#pragma once
+
+#include <array>
+#include <map>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "motion/arm_motion_planner.h"
+#include "sim/plan.h"
+#include "tamp/hybrid_context.h"
+#include "task/search.h"
+
+namespace htamp::tamp {
+
+struct MotionSettings {
+  double time_budget = 0.3;        // s per RRT-Connect query
+  uint64_t seed = 1;
+  double free_joint_speed = 0.8;   // rad/s, free motions
+  double slow_joint_speed = 0.35;  // rad/s, approach, lift, descent, retreat
+};
+
+struct ValidatorStats {
+  long transitions = 0, refused = 0, rrt_queries = 0, rrt_failures = 0;
+  double rrt_seconds = 0;
+};
+
+class LazyMotionValidator : public task::TransitionValidator {
+ public:
+  // The robot model must outlive the validator. Registers the initial state's realized world.
+  LazyMotionValidator(HtampContext& context, const geometry::RobotModel& robot, const task::State& initial,
+                      const MotionSettings& settings);
+  task::TransitionCheck check(const task::State& from, task::ActionId action, const task::State& to) override;
+
+  // The executable steps of an accepted transition (nullptr if never accepted from that state).
+  const std::vector<sim::PlanStep>* steps(const task::State& from, task::ActionId action) const;
+  const ValidatorStats& stats() const { return stats_; }
+
+ private:
+  struct Outcome {
+    bool ok = false;
+    std::vector<std::optional<task::FactId>> facts;  // when refused
+    std::vector<sim::PlanStep> steps;
+    Realized next;
+  };
+  Outcome realize(const Realized& r, const ActionRef& a, const std::string& label);
+  // RRT-Connect in the realized world; nullopt on failure with the movable blockers in `blockers`.
+  std::optional<std::vector<ArmConfig>> plan_free(const Realized& r, int arm, const ArmConfig& goal,
+                                                  std::vector<std::string>& blockers, bool& robot_blocked);
+  std::optional<std::vector<ArmConfig>> plan_free_uncached(const Realized& r, int arm, const ArmConfig& goal,
+                                                           std::vector<std::string>& blockers, bool& robot_blocked);
+  void prepare_scene(const Realized& r);
+
+  struct RrtKey {
+    int arm = 0;
+    uint64_t world = 0;
+    std::array<int64_t, 7> start{}, goal{};
+    std::array<int, 4> held{};
+    bool operator<(const RrtKey& o) const {
+      return std::tie(arm, world, start, goal, held) < std::tie(o.arm, o.world, o.start, o.goal, o.held);
+    }
+  };
+  struct RrtAnswer {
+    std::optional<std::vector<ArmConfig>> path;
+    std::vector<std::string> blockers;
+    bool robot = false;
+  };
+  std::map<RrtKey, RrtAnswer> rrt_cache_;
+
+  HtampContext& ctx_;
+  MotionSettings settings_;
+  scene::CollisionScene scene_;
+  std::map<std::pair<std::vector<uint64_t>, task::ActionId>, std::vector<sim::PlanStep>> steps_;
+  ValidatorStats stats_;
+};
+
+}  // namespace htamp::tamp

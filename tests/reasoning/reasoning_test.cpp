@@ -1,0 +1,118 @@
+// Relaxed geometric reasoning on real scenes: the clutter target is blocked and the reasoner names ring
+// blockers; a free object is reachable; placements avoid what stands in the region; a transfer finds a
+// grasp valid at both ends; the cache answers repeated queries.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "geometry/model_paths.h"
+#include "reasoning/reasoner.h"
+#include "scene/clutter.h"
+#include "sim/pick_place.h"
+
+namespace htamp::reasoning {
+namespace {
+
+const geometry::RobotModel& yumi() {
+  static const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+  return model;
+}
+
+scene::ClutterScene clutter(int n, uint64_t seed) {
+  scene::ClutterParams p;
+  p.objects = n;
+  p.seed = seed;
+  return scene::generate_clutter(p);
+}
+
+TEST(Reachability, ClutterTargetIsBlockedByItsRing) {
+  const scene::ClutterScene cs = clutter(15, 1);
+  Reasoner r(cs.problem, yumi(), MotionParams{}, 1);
+  const WorldView w = initial_world(cs.problem);
+  const int red = r.object_index(cs.target);
+  for (Arm arm : {Arm::Left, Arm::Right}) {
+    const ReachAnswer a = r.reach_removable(w, arm, red, cs.problem.movable[red].pose, {red});
+    EXPECT_FALSE(a.ok) << arm_name(arm);
+    ASSERT_TRUE(a.kinematic) << arm_name(arm);
+    ASSERT_FALSE(a.blockers.empty());
+    for (const std::string& b : a.blockers) EXPECT_NE(b, cs.target);
+    // The blocked grasp reported is blocked by ring objects (and perhaps their outer neighbours).
+    EXPECT_TRUE(std::any_of(a.blockers.begin(), a.blockers.end(), [&](const std::string& b) {
+      return std::find(cs.ring.begin(), cs.ring.end(), b) != cs.ring.end();
+    }));
+  }
+}
+
+TEST(Reachability, RemovingTheBlockersFreesTheGrasp) {
+  const scene::ClutterScene cs = clutter(15, 1);
+  Reasoner r(cs.problem, yumi(), MotionParams{}, 1);
+  WorldView w = initial_world(cs.problem);
+  const int red = r.object_index(cs.target);
+  const ReachAnswer blocked = r.reach_removable(w, Arm::Right, red, cs.problem.movable[red].pose, {red});
+  ASSERT_FALSE(blocked.ok);
+  for (const std::string& b : blocked.blockers) w.present[r.object_index(b)] = false;
+  const ReachAnswer freed = r.reach(w, Arm::Right, red, cs.problem.movable[red].pose, nullptr, blocked.grasp);
+  EXPECT_TRUE(freed.ok);
+  const PickMotion& m = r.pick(w, Arm::Right, red, cs.problem.movable[red].pose, blocked.grasp);
+  EXPECT_TRUE(m.free());
+  EXPECT_GT(m.approach.size(), 2u);
+  EXPECT_GT(m.lift.size(), 2u);
+}
+
+TEST(Reachability, SameQueryIsAnsweredFromTheCache) {
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  Reasoner r(s.problem, yumi(), MotionParams{}, 1);
+  const WorldView w = initial_world(s.problem);
+  const int a = r.object_index("a");
+  const ReachAnswer first = r.reach(w, Arm::Right, a, s.problem.movable[a].pose);
+  ASSERT_TRUE(first.ok);
+  const long misses = r.cache().misses;
+  const ReachAnswer again = r.reach(w, Arm::Right, a, s.problem.movable[a].pose);
+  EXPECT_EQ(again.grasp, first.grasp);
+  EXPECT_EQ(r.cache().misses, misses);
+  EXPECT_GT(r.cache().hits, 0);
+}
+
+TEST(Spatial, PlacementAvoidsOccupantsAndNamesThem) {
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const scene::MovableObject& a = *s.problem.find_movable("a");
+  const scene::Region& goal = *s.problem.find_region("goal");
+  PlacementRequest req;
+  req.center = goal.pose.translation().head<2>();
+  req.size = goal.size;
+  req.surface_z = goal.pose.translation().z();
+  req.gap = 0.01;
+  req.seed = 3;
+  const PlacementResult free = sample_placement(a, a.pose, req);
+  ASSERT_TRUE(free.ok);
+  EXPECT_NEAR(free.pose.translation().z(), req.surface_z + 0.5 * a.height(), 1e-9);
+  // A big box covering the whole region: nothing fits, and it is named.
+  scene::MovableObject big;
+  big.name = "slab";
+  big.size = Eigen::Vector3d(0.3, 0.3, 0.02);
+  big.pose = goal.pose;
+  big.pose.translation().z() += 0.01;
+  req.occupied.push_back({"slab", scene::solid_of(big)});
+  const PlacementResult blocked = sample_placement(a, a.pose, req);
+  EXPECT_FALSE(blocked.ok);
+  EXPECT_EQ(blocked.colliders.count("slab"), 1u);
+}
+
+TEST(Manipulation, TransferGraspWorksAtPickAndPlace) {
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(2);
+  Reasoner r(s.problem, yumi(), MotionParams{}, 1);
+  const WorldView w = initial_world(s.problem);
+  const int a = r.object_index("a");
+  Pose to = s.problem.movable[a].pose;
+  to.translation().head<2>() = s.problem.find_region("goal")->pose.translation().head<2>();
+  const TransferChoice t = r.transfer(w, Arm::Right, a, s.problem.movable[a].pose, to);
+  ASSERT_TRUE(t.ok);
+  EXPECT_TRUE(r.pick(w, Arm::Right, a, s.problem.movable[a].pose, t.grasp).free());
+  const PlaceMotion& p = r.place(w, Arm::Right, a, to, t.grasp);
+  EXPECT_TRUE(p.free());
+  EXPECT_GT(p.descend.size(), 2u);
+  EXPECT_GT(p.retreat.size(), 2u);
+}
+
+}  // namespace
+}  // namespace htamp::reasoning

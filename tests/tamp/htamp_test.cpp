@@ -1,0 +1,108 @@
+// HTAMP end to end on real scenes, judged by the MuJoCo physics: the scripted pick-and-place scenes are
+// solved (a goal slot sampled in the region, motions planned lazily), the plan executed in MuJoCo puts
+// the object in the goal region (the verdict comes from the simulated world), the same seed gives the same
+// plan; on the clutter scene the geometric heuristic (Alg. 2) learns isCrit facts naming ring blockers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "geometry/model_paths.h"
+#include "motion/ompl_logging.h"
+#include "scene/clutter.h"
+#include "sim/pick_place.h"
+#include "sim/plan_json.h"
+#include "sim/plan_runner.h"
+#include "tamp/geometric_checker.h"
+#include "tamp/htamp_planner.h"
+#include "task/checked_heuristic.h"
+#include "task/ff_heuristic.h"
+#include "task/successor.h"
+
+namespace htamp::tamp {
+namespace {
+
+const geometry::RobotModel& yumi() {
+  motion::quiet_ompl_logging();
+  static const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+  return model;
+}
+
+bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+
+TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  HtampOptions o;
+  o.seed = 1;
+  const HtampResult r = solve_htamp(s.problem, yumi(), o);
+  ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
+  ASSERT_EQ(r.plan.size(), 4u);
+  EXPECT_TRUE(starts_with(r.plan[0], "(move rarm"));
+  EXPECT_TRUE(starts_with(r.plan[1], "(pickup rarm a"));
+  EXPECT_TRUE(starts_with(r.plan[2], "(moveholding rarm a"));
+  EXPECT_TRUE(starts_with(r.plan[3], "(putdown rarm a"));
+  // The plan round-trips through its JSON form, and the physics says the goal holds.
+  const sim::HybridPlan plan = sim::parse_plan_json(sim::plan_to_json(r.hybrid), "plan.json");
+  sim::PlanRunner runner(s.problem, sim::RunOptions{});
+  const sim::Verdict v = runner.run(plan, "plan.json");
+  EXPECT_TRUE(v.goal_met);
+  EXPECT_TRUE(v.success()) << sim::verdict_to_json(v);
+}
+
+TEST(Htamp, SameSeedSamePlan) {
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(3);
+  HtampOptions o;
+  o.seed = 7;
+  const HtampResult a = solve_htamp(s.problem, yumi(), o);
+  const HtampResult b = solve_htamp(s.problem, yumi(), o);
+  ASSERT_EQ(a.status, HtampResult::Status::Solved);
+  EXPECT_EQ(a.plan, b.plan);
+  EXPECT_EQ(sim::plan_to_json(a.hybrid), sim::plan_to_json(b.hybrid));
+}
+
+TEST(Htamp, HeuristicLearnsThatTheRingBlocksTheTarget) {
+  scene::ClutterParams cp;
+  cp.objects = 15;
+  cp.seed = 1;
+  const scene::ClutterScene cs = scene::generate_clutter(cp);
+  const reasoning::MotionParams mp;
+  const auto reaches = arm_reach(cs.problem, yumi(), mp);
+  const SymbolicTask sym = build_symbolic_task(cs.problem, reaches, SymbolicOptions{});
+  const TaskGeometry g(sym);
+  reasoning::Reasoner reasoner(cs.problem, yumi(), mp, 1);
+  reasoner.set_arm_reach(reaches);
+  SlotTable slots(g, cs.problem, SlotParams{});
+  HtampContext ctx{cs.problem, g, reasoner, slots, {}, {}};
+  GeometricChecker checker(ctx);
+  task::FfHeuristic ff(sym.task);
+  task::CheckedRelaxedPlanHeuristic h(sym.task, ff, checker, 20);
+  const task::State start = task::initial_state(sym.task);
+  // Without geometry: Move, PickUp and the goal's auxiliary disjunct (either arm may hold it).
+  EXPECT_EQ(ff.evaluate(start).h, 3);
+  const task::Evaluation e = h.evaluate(start);
+  ASSERT_FALSE(e.learned_facts.empty());
+  bool ring_blocks_target = false;
+  for (task::FactId f : e.learned_facts) {
+    const std::string n = sym.task.fact_name(f);
+    for (const std::string& b : cs.ring)
+      if (n == "(iscrit " + b + " q-red-l)" || n == "(iscrit " + b + " q-red-r)") ring_blocks_target = true;
+  }
+  EXPECT_TRUE(ring_blocks_target);
+  EXPECT_GT(checker.stats().iscrit, 0);
+}
+
+TEST(Htamp, UnreachableGoalIsNoPlan) {
+  sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  // The goal region moved out of both arms' reach: the reasoning finds no placement.
+  scene::Region& goal = s.problem.regions.front();
+  goal.pose.translation().x() = 0.74;
+  goal.pose.translation().y() = 0.45;
+  goal.size = Eigen::Vector2d(0.04, 0.04);
+  HtampOptions o;
+  o.max_trials = 2;
+  o.timeout = 20;
+  const HtampResult r = solve_htamp(s.problem, yumi(), o);
+  EXPECT_EQ(r.status, HtampResult::Status::NoPlan);
+}
+
+}  // namespace
+}  // namespace htamp::tamp
