@@ -13,6 +13,7 @@ void register_sim_commands(CLI::App&, CommandContext&);
 void register_motion_commands(CLI::App&, CommandContext&);
 void register_geometry_commands(CLI::App&, CommandContext&);
 void register_tamp_commands(CLI::App&, CommandContext&);
+void register_harness_commands(CLI::App&, CommandContext&);
 }  // namespace htamp::cli
 
 int main(int argc, char** argv) {
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   register_scene_commands(app, ctx);
   register_sim_commands(app, ctx);
   register_tamp_commands(app, ctx);
+  register_harness_commands(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,104 @@
+#include "harness/experiment.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/yaml_reader.h"
+
+namespace htamp::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<uint64_t> seeds(const YamlReader& r, const YAML::Node& n, const std::string& what) {
+  std::vector<uint64_t> out;
+  for (int s : r.integers(n, what)) {
+    if (s < 0) r.fail(n, what + " must be non-negative");
+    out.push_back(static_cast<uint64_t>(s));
+  }
+  return out;
+}
+
+ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::string& base_dir) {
+  r.require_map(n, "a group");
+  r.check_keys(n, {"label", "clutter", "pick_place", "file", "require"}, "a group");
+  ProblemGroup g;
+  g.where = r.at(n);
+  if (!n["label"]) r.fail(n, "a group needs a label");
+  g.label = r.text(n["label"], "label");
+  if (g.label.empty() || g.label.find_first_of(",\"\n") != std::string::npos)
+    r.fail(n["label"], "label must be non-empty, without commas, quotes or line breaks");
+  if (static_cast<int>(static_cast<bool>(n["clutter"])) + static_cast<bool>(n["pick_place"]) + static_cast<bool>(n["file"]) != 1)
+    r.fail(n, "group '" + g.label + "' needs exactly one of 'clutter', 'pick_place' and 'file'");
+  if (n["clutter"]) {
+    const YAML::Node c = n["clutter"];
+    r.require_map(c, "clutter");
+    r.check_keys(c, {"objects", "seeds"}, "clutter");
+    if (!c["objects"]) r.fail(c, "clutter needs 'objects'");
+    g.source = ProblemGroup::Source::Clutter;
+    g.clutter_objects = r.integer(c["objects"], "clutter objects");
+    if (g.clutter_objects < 1 || g.clutter_objects > 60) r.fail(c["objects"], "clutter objects must be within 1..60");
+    g.scene_seeds = c["seeds"] ? seeds(r, c["seeds"], "clutter seeds") : std::vector<uint64_t>{1};
+  } else if (n["pick_place"]) {
+    const YAML::Node c = n["pick_place"];
+    r.require_map(c, "pick_place");
+    r.check_keys(c, {"seeds"}, "pick_place");
+    g.source = ProblemGroup::Source::PickPlace;
+    g.scene_seeds = c["seeds"] ? seeds(r, c["seeds"], "pick_place seeds") : std::vector<uint64_t>{1};
+  } else {
+    std::string f = r.text(n["file"], "file");
+    fs::path p(f);
+    g.file = p.is_absolute() ? f : (fs::path(base_dir) / p).lexically_normal().string();
+    if (!fs::exists(g.file)) r.fail(n["file"], "problem file not found: " + g.file);
+  }
+  if (n["require"]) {
+    double q = r.number(n["require"], "require");
+    if (q < 0 || q > 1) r.fail(n["require"], "require is a success rate within 0..1");
+    g.require = q;
+  }
+  return g;
+}
+
+}  // namespace
+
+Experiment load_experiment_string(const std::string& yaml, const std::string& source_name, const std::string& base_dir) {
+  const YAML::Node root = parse_yaml(yaml, source_name);
+  YamlReader r(source_name);
+  r.require_map(root, "an experiment");
+  r.check_keys(root, {"name", "timeout", "trials", "planner_seeds", "execute", "groups"}, "the experiment");
+  Experiment e;
+  e.source = source_name;
+  if (!root["name"]) r.fail(root, "the experiment needs a name");
+  e.name = r.text(root["name"], "name");
+  if (root["timeout"]) {
+    e.timeout = r.number(root["timeout"], "timeout");
+    if (e.timeout <= 0) r.fail(root["timeout"], "timeout must be positive (seconds)");
+  }
+  if (root["trials"]) {
+    e.trials = r.integer(root["trials"], "trials");
+    if (e.trials < 1) r.fail(root["trials"], "trials must be at least 1");
+  }
+  if (root["planner_seeds"]) e.planner_seeds = seeds(r, root["planner_seeds"], "planner_seeds");
+  if (root["execute"]) e.execute = r.boolean(root["execute"], "execute");
+  if (!root["groups"]) r.fail(root, "the experiment needs groups");
+  r.require_sequence(root["groups"], "groups");
+  for (const auto& g : root["groups"]) {
+    e.groups.push_back(read_group(r, g, base_dir));
+    for (size_t k = 0; k + 1 < e.groups.size(); ++k)
+      if (e.groups[k].label == e.groups.back().label) r.fail(g, "duplicate group label '" + e.groups.back().label + "'");
+  }
+  if (e.groups.empty()) r.fail(root["groups"], "groups must not be empty");
+  return e;
+}
+
+Experiment load_experiment_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open experiment file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return load_experiment_string(buffer.str(), path, fs::path(path).parent_path().string());
+}
+
+}  // namespace htamp::harness

@@ -1,0 +1,150 @@
+#include "harness/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include "harness/paper_results.h"
+
+namespace htamp::harness {
+
+namespace {
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
+  std::vector<GroupSummary> out;
+  std::map<std::string, std::vector<const RunRecord*>> by_label;
+  for (const RunRecord& r : runs) {
+    if (!by_label.count(r.label)) {
+      GroupSummary g;
+      g.label = r.label;
+      out.push_back(g);
+    }
+    by_label[r.label].push_back(&r);
+  }
+  for (GroupSummary& g : out) {
+    const auto& rs = by_label[g.label];
+    g.runs = static_cast<int>(rs.size());
+    g.objects = rs.front()->objects;
+    std::vector<double> totals, lengths;
+    std::map<std::pair<uint64_t, uint64_t>, std::string> hash_of;
+    for (const RunRecord* r : rs) {
+      if (r->objects != g.objects) g.objects = 0;
+      g.planned += r->planner == "solved";
+      g.executed += r->physics != "not-run";
+      g.successes += r->success;
+      totals.push_back(r->t_total);
+      g.mean_total += r->t_total;
+      g.mean_task += r->t_task;
+      g.mean_reasoning += r->t_reasoning;
+      g.mean_motion += r->t_motion;
+      g.mean_reachability += r->t_reachability;
+      g.mean_spatial += r->t_spatial;
+      g.mean_manipulation += r->t_manipulation;
+      if (r->planner == "solved") {
+        lengths.push_back(r->plan_length);
+        auto key = std::make_pair(r->scene_seed, r->planner_seed);
+        auto [it, fresh] = hash_of.emplace(key, r->plan_hash);
+        if (!fresh && it->second != r->plan_hash) g.deterministic = false;
+      }
+    }
+    const double n = g.runs;
+    g.success_rate = g.successes / n;
+    for (double* m : {&g.mean_total, &g.mean_task, &g.mean_reasoning, &g.mean_motion, &g.mean_reachability,
+                      &g.mean_spatial, &g.mean_manipulation})
+      *m /= n;
+    g.median_total = median_of(totals);
+    g.max_total = *std::max_element(totals.begin(), totals.end());
+    g.median_plan_length = median_of(lengths);
+  }
+  return out;
+}
+
+std::string markdown_report(const std::vector<RunRecord>& runs, const std::string& title) {
+  std::vector<GroupSummary> groups = summarize(runs);
+  std::ostringstream md;
+  md << "# " << title << "\n\n"
+     << "Success = the plan, run in MuJoCo, leaves every goal literal true and no collateral damage (the\n"
+     << "physics verdict, src/sim/verdict.h); a group whose runs were not executed counts the planner's answer\n"
+     << "and says so. Times are wall-clock seconds of planning per run, from the clock, on this machine (one\n"
+     << "core per run); failed runs count with the time they took. Paper: Akbari, Lagriffoul and Rosell 2019,\n"
+     << "Tables 1 and 2 (Intel i7-4790U at 4.0 GHz; Ap1 = Srivastava et al. 2014, Ap2 = Muhayyuddin et al. 2018).\n\n";
+
+  bool any_clutter = false;
+  for (const GroupSummary& g : groups) any_clutter = any_clutter || paper_clutter_row(g.objects).has_value();
+  auto success_cell = [](const GroupSummary& g) {
+    std::string s = fmt("%.0f", 100.0 * g.success_rate) + " (" + std::to_string(g.successes) + "/" +
+                    std::to_string(g.runs) + ")";
+    if (g.executed < g.runs) s += " planner only for " + std::to_string(g.runs - g.executed);
+    return s;
+  };
+  if (any_clutter) {
+    md << "## Table 1: success rate and planning time\n\n"
+       << "| problem | runs | success % ours | HTAMP (paper) | Ap1 | Ap2 | mean time ours s | median | max | HTAMP (paper) s | Ap1 s | Ap2 s | speed-up vs paper HTAMP (mean) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const GroupSummary& g : groups) {
+      auto p = paper_clutter_row(g.objects);
+      if (!p) continue;
+      md << "| " << g.label << " | " << g.runs << " | " << success_cell(g) << " | " << fmt("%.0f", p->success_htamp)
+         << " | " << fmt("%.0f", p->success_ap1) << " | " << fmt("%.0f", p->success_ap2) << " | "
+         << fmt("%.3f", g.mean_total) << " | " << fmt("%.3f", g.median_total) << " | " << fmt("%.3f", g.max_total)
+         << " | " << fmt("%.1f", p->time_htamp) << " | " << fmt("%.0f", p->time_ap1) << " | "
+         << fmt("%.1f", p->time_ap2) << " | "
+         << (g.mean_total > 0 ? fmt("%.0fx", p->time_htamp / g.mean_total) : std::string("-")) << " |\n";
+    }
+    md << "\n## Table 2: where the planning time goes (mean per run, s)\n\n"
+       << "| problem | task search ours | geometric reasoning ours (reach / spatial / manip) | paper reach + spatial + manip | motion planning ours | paper motion |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const GroupSummary& g : groups) {
+      auto p = paper_clutter_row(g.objects);
+      if (!p) continue;
+      std::string parts = g.mean_reachability + g.mean_spatial + g.mean_manipulation > 0
+                              ? " (" + fmt("%.3f", g.mean_reachability) + " / " + fmt("%.3f", g.mean_spatial) + " / " +
+                                    fmt("%.3f", g.mean_manipulation) + ")"
+                              : "";
+      md << "| " << g.label << " | " << fmt("%.3f", g.mean_task) << " | " << fmt("%.3f", g.mean_reasoning) << parts
+         << " | " << fmt("%.2f", p->reachability) << " + " << fmt("%.2f", p->spatial) << " + "
+         << fmt("%.2f", p->manipulation) << " = " << fmt("%.2f", p->reachability + p->spatial + p->manipulation)
+         << " | " << fmt("%.3f", g.mean_motion) << " | " << fmt("%.2f", p->motion) << " |\n";
+    }
+    md << "\n";
+  }
+  bool any_other = false;
+  for (const GroupSummary& g : groups) any_other = any_other || !paper_clutter_row(g.objects).has_value();
+  if (any_other) {
+    PaperTrayShelf paper;
+    md << "## Other scenes\n\n"
+       << "| problem | runs | success % | mean time s | median | max | plan length (median) |\n"
+       << "|---|---|---|---|---|---|---|\n";
+    for (const GroupSummary& g : groups) {
+      if (paper_clutter_row(g.objects)) continue;
+      md << "| " << g.label << " | " << g.runs << " | " << success_cell(g) << " | " << fmt("%.3f", g.mean_total)
+         << " | " << fmt("%.3f", g.median_total) << " | " << fmt("%.3f", g.max_total) << " | "
+         << fmt("%.0f", g.median_plan_length) << " |\n";
+    }
+    md << "\nPaper, Fig. 1 tray/shelf scene: a " << paper.plan_length << "-action plan, success "
+       << fmt("%.0f", paper.success) << " % over " << paper.runs << " runs (no planning time given).\n\n";
+  }
+  bool deterministic = std::all_of(groups.begin(), groups.end(), [](const GroupSummary& g) { return g.deterministic; });
+  md << "Determinism: " << (deterministic ? "every repeated (scene, seed) pair gave the same plan."
+                                          : "**some repeated (scene, seed) pairs gave different plans.**")
+     << "\n";
+  return md.str();
+}
+
+}  // namespace htamp::harness

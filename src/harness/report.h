@@ -1,0 +1,35 @@
+// Tables from the runs of an experiment, beside the paper's: Table 1 (success rate and planning time per
+// clutter size), Table 2 (where the planning time goes), and one row per other scene. Success is the
+// physics verdict (runs not executed count by the planner's answer and are marked so).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "harness/run_record.h"
+
+namespace htamp::harness {
+
+struct GroupSummary {
+  std::string label;
+  int objects = 0;              // of the group's scenes (0 if they differ)
+  int runs = 0;
+  int planned = 0;              // the planner returned a plan
+  int executed = 0;             // ... that ran in MuJoCo
+  int successes = 0;            // RunRecord::success
+  double success_rate = 0;      // successes / runs
+  // Planning time over all runs (a failed run counts with the time it took), s.
+  double mean_total = 0, median_total = 0, max_total = 0;
+  double mean_task = 0, mean_reasoning = 0, mean_motion = 0;
+  double mean_reachability = 0, mean_spatial = 0, mean_manipulation = 0;
+  double median_plan_length = 0;
+  bool deterministic = true;    // runs with the same scene and planner seed have the same plan hash
+};
+
+// Groups in order of first appearance.
+std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs);
+
+// The Markdown report: a header naming the experiment, then the tables.
+std::string markdown_report(const std::vector<RunRecord>& runs, const std::string& title);
+
+}  // namespace htamp::harness

@@ -1,0 +1,102 @@
+// Experiment configs: what they say, and clear errors (file:line:column) for what they must not say.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "harness/experiment.h"
+
+namespace htamp::harness {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    load_experiment_string(yaml, "exp.yaml", HTAMP_SOURCE_DIR "/experiments");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Experiment, ReadsGroupsSeedsAndRequirements) {
+  Experiment e = load_experiment_string(R"(
+name: mini
+timeout: 12.5
+planner_seeds: [3, 4]
+execute: false
+groups:
+  - {label: c15, clutter: {objects: 15, seeds: [1, 2]}, require: 0.9}
+  - label: fig1
+    file: ../domains/tray_shelf/tray_shelf.yaml
+  - {label: pp, pick_place: {seeds: [4, 5, 6]}}
+)",
+                                        "exp.yaml", HTAMP_SOURCE_DIR "/experiments");
+  EXPECT_EQ(e.name, "mini");
+  EXPECT_DOUBLE_EQ(e.timeout, 12.5);
+  EXPECT_EQ(e.planner_seeds, (std::vector<uint64_t>{3, 4}));
+  EXPECT_FALSE(e.execute);
+  ASSERT_EQ(e.groups.size(), 3u);
+  EXPECT_EQ(e.groups[0].source, ProblemGroup::Source::Clutter);
+  EXPECT_EQ(e.groups[1].source, ProblemGroup::Source::File);
+  EXPECT_EQ(e.groups[2].source, ProblemGroup::Source::PickPlace);
+  EXPECT_EQ(e.groups[2].scene_seeds, (std::vector<uint64_t>{4, 5, 6}));
+  EXPECT_EQ(e.groups[0].clutter_objects, 15);
+  EXPECT_EQ(e.groups[0].scene_seeds, (std::vector<uint64_t>{1, 2}));
+  ASSERT_TRUE(e.groups[0].require.has_value());
+  EXPECT_DOUBLE_EQ(*e.groups[0].require, 0.9);
+  EXPECT_EQ(e.groups[1].clutter_objects, 0);
+  EXPECT_TRUE(std::filesystem::exists(e.groups[1].file));  // resolved against the config's folder
+  EXPECT_FALSE(e.groups[1].require.has_value());
+}
+
+TEST(Experiment, DefaultsAndSingleSeed) {
+  Experiment e = load_experiment_string("name: x\nplanner_seeds: 7\ngroups: [{label: a, clutter: {objects: 20}}]\n",
+                                        "exp.yaml");
+  EXPECT_EQ(e.planner_seeds, (std::vector<uint64_t>{7}));
+  EXPECT_EQ(e.groups[0].scene_seeds, (std::vector<uint64_t>{1}));
+  EXPECT_TRUE(e.execute);
+  EXPECT_DOUBLE_EQ(e.timeout, 60);
+}
+
+TEST(Experiment, BadInputNamesFileLineAndProblem) {
+  struct Case {
+    const char* yaml;
+    const char* expected;
+  } cases[] = {
+      {"name: x\ngroups: [", "exp.yaml:"},  // malformed YAML
+      {"name: x\ntimeuot: 3\ngroups: [{label: a, clutter: {objects: 15}}]\n", "exp.yaml:2:1: unknown key 'timeuot'"},
+      {"name: x\ngroups: [{label: a}]\n", "needs exactly one of 'clutter', 'pick_place' and 'file'"},
+      {"name: x\ngroups: [{label: a, pick_place: {seeds: [1]}, clutter: {objects: 15}}]\n", "needs exactly one of"},
+      {"name: x\ngroups: [{label: a, pick_place: {sedes: [1]}}]\n", "unknown key 'sedes' in pick_place"},
+      {"name: x\ngroups: [{label: a, clutter: {objects: 15}, file: f.yaml}]\n", "needs exactly one of"},
+      {"name: x\ngroups: [{label: a, clutter: {objects: 0}}]\n", "exp.yaml:2:"},
+      {"name: x\ngroups: [{label: a, clutter: {objects: many}}]\n", "must be an integer, got 'many'"},
+      {"name: x\ngroups: [{label: a, clutter: {objects: 15}, require: 1.5}]\n", "require is a success rate"},
+      {"name: x\ngroups: [{label: a, file: nowhere.yaml}]\n", "problem file not found"},
+      {"name: x\ngroups: [{label: a, clutter: {objects: 15}}, {label: a, clutter: {objects: 20}}]\n",
+       "duplicate group label 'a'"},
+      {"name: x\ngroups: []\n", "groups must not be empty"},
+      {"groups: [{label: a, clutter: {objects: 15}}]\n", "needs a name"},
+      {"name: x\ntimeout: -1\ngroups: [{label: a, clutter: {objects: 15}}]\n", "timeout must be positive"},
+      {"name: x\nplanner_seeds: [1, -2]\ngroups: [{label: a, clutter: {objects: 15}}]\n", "must be non-negative"},
+      {"name: x\ngroups: [{label: 'a,b', clutter: {objects: 15}}]\n", "without commas"},
+  };
+  for (const Case& c : cases) {
+    std::string e = error_of(c.yaml);
+    EXPECT_NE(e.find(c.expected), std::string::npos) << "yaml:\n" << c.yaml << "\nerror: " << e;
+  }
+}
+
+TEST(Experiment, MissingFileIsAnInputError) {
+  EXPECT_THROW(load_experiment_file("/nonexistent/exp.yaml"), InputError);
+}
+
+TEST(Experiment, TheRepositoryExperimentsLoad) {
+  for (const char* name : {"clutter.yaml", "tray_shelf.yaml", "ci.yaml"}) {
+    Experiment e = load_experiment_file(std::string(HTAMP_SOURCE_DIR) + "/experiments/" + name);
+    EXPECT_FALSE(e.groups.empty()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace htamp::harness

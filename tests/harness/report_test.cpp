@@ -1,0 +1,133 @@
+// The runs file (CSV) and the report made from it: numbers computed from the records, beside the paper's.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "harness/paper_results.h"
+#include "harness/report.h"
+#include "harness/run_record.h"
+
+namespace htamp::harness {
+namespace {
+
+RunRecord run(const std::string& label, int objects, uint64_t scene, uint64_t seed, bool success, double t,
+              const std::string& hash = "h") {
+  // (Copied from named strings: GCC 12 warns falsely (-Wrestrict) on assigning short literals here.)
+  static const std::string kExperiment = "t", kProblem = "p";
+  RunRecord r;
+  r.experiment = kExperiment;
+  r.label = label;
+  r.problem = kProblem;
+  r.objects = objects;
+  r.scene_seed = scene;
+  r.planner_seed = seed;
+  r.planner = "solved";
+  r.physics = success ? "success" : "failure";
+  r.success = success;
+  r.plan_length = 4;
+  r.plan_hash = hash;
+  r.t_total = t;
+  r.t_reasoning = t / 2;
+  r.t_motion = t / 4;
+  return r;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("htamp_report_test_" + name)).string();
+}
+
+TEST(RunCsv, RoundTripKeepsEveryFieldEvenQuotedText) {
+  RunRecord r = run("clutter-15", 15, 3, 2, false, 0.25);
+  r.message = "(on-region red goal): \"moved\", 3 cm";
+  r.t_spatial = 0.125;
+  r.sim_time = 12.5;
+  std::string path = temp_path("roundtrip.csv");
+  {
+    std::ofstream out(path);
+    write_run_csv_header(out);
+    write_run_csv_row(out, r);
+    write_run_csv_row(out, run("tray", 9, 0, 1, true, 1.5));
+  }
+  std::vector<RunRecord> back = read_run_csv(path);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].label, "clutter-15");
+  EXPECT_EQ(back[0].scene_seed, 3u);
+  EXPECT_EQ(back[0].planner_seed, 2u);
+  EXPECT_FALSE(back[0].success);
+  EXPECT_EQ(back[0].physics, "failure");
+  EXPECT_EQ(back[0].message, r.message);
+  EXPECT_DOUBLE_EQ(back[0].t_total, 0.25);
+  EXPECT_DOUBLE_EQ(back[0].t_spatial, 0.125);
+  EXPECT_DOUBLE_EQ(back[0].sim_time, 12.5);
+  EXPECT_TRUE(back[1].success);
+  std::remove(path.c_str());
+}
+
+TEST(RunCsv, MalformedFilesNameTheLine) {
+  std::string path = temp_path("bad.csv");
+  {
+    std::ofstream out(path);
+    write_run_csv_header(out);
+    write_run_csv_row(out, run("a", 15, 1, 1, true, 1));
+    out << "a,b,c\n";
+  }
+  try {
+    read_run_csv(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream out(path);
+    out << "not,a,runs,file\n";
+  }
+  EXPECT_THROW(read_run_csv(path), InputError);
+  std::remove(path.c_str());
+}
+
+TEST(Report, SummaryCountsSuccessesAndTimes) {
+  std::vector<RunRecord> runs = {run("clutter-15", 15, 1, 1, true, 0.2), run("clutter-15", 15, 2, 1, false, 0.4),
+                                 run("clutter-15", 15, 3, 1, true, 0.9), run("clutter-40", 40, 1, 1, true, 2.0)};
+  runs[1].planner = "no-plan";
+  std::vector<GroupSummary> s = summarize(runs);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].label, "clutter-15");
+  EXPECT_EQ(s[0].runs, 3);
+  EXPECT_EQ(s[0].planned, 2);
+  EXPECT_EQ(s[0].successes, 2);
+  EXPECT_NEAR(s[0].success_rate, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s[0].median_total, 0.4, 1e-12);
+  EXPECT_NEAR(s[0].mean_total, 0.5, 1e-12);
+  EXPECT_NEAR(s[0].max_total, 0.9, 1e-12);
+  EXPECT_NEAR(s[0].mean_reasoning, 0.25, 1e-12);
+  EXPECT_TRUE(s[0].deterministic);
+  EXPECT_EQ(s[1].objects, 40);
+}
+
+TEST(Report, RepeatedSeedWithAnotherPlanIsFlagged) {
+  std::vector<RunRecord> runs = {run("c", 15, 1, 1, true, 0.2, "x"), run("c", 15, 1, 1, true, 0.2, "y")};
+  EXPECT_FALSE(summarize(runs)[0].deterministic);
+  std::string md = markdown_report(runs, "t");
+  EXPECT_NE(md.find("gave different plans"), std::string::npos);
+}
+
+TEST(Report, TablesStandBesideThePapersNumbers) {
+  std::vector<RunRecord> runs = {run("clutter-20", 20, 1, 1, true, 0.5), run("tray-shelf", 9, 0, 1, true, 3.0)};
+  std::string md = markdown_report(runs, "sweep");
+  auto paper = paper_clutter_row(20);
+  ASSERT_TRUE(paper.has_value());
+  EXPECT_DOUBLE_EQ(paper->time_htamp, 11.8);  // Table 1 of the paper
+  EXPECT_NE(md.find("| clutter-20 | 1 | 100 (1/1) | 100 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 11.8 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("24x"), std::string::npos) << md;  // 11.8 s / 0.5 s
+  EXPECT_NE(md.find("## Table 2"), std::string::npos);
+  EXPECT_NE(md.find("| tray-shelf | 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("33-action plan"), std::string::npos);
+  EXPECT_FALSE(paper_clutter_row(17).has_value());
+}
+
+}  // namespace
+}  // namespace htamp::harness
