@@ -15,6 +15,7 @@ add_library(htamp_task STATIC
   landmarks.cpp
   relaxed_exploration.cpp
   mutexes.cpp
+  h2_pruning.cpp
   reasonable_orderings.cpp
   ff_planner.cpp
   plan_validator.cpp

@@ -4,6 +4,7 @@
 #include <memory>
 #include <queue>
 
+#include "task/h2_pruning.h"
 #include "task/landmarks.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
@@ -58,6 +59,18 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   std::unique_ptr<LandmarkGraph> landmarks;  // built inside the try below: it checks the deadline
   std::vector<LandmarkGraph::Reached> reached;  // per node, when landmarks are used
 
+  // h^2 dead-end checks (see BestFirstOptions::h2_dead_ends).
+  std::unique_ptr<H2DeadEndDetector> h2;
+  long h2_checks = 0, h2_dead = 0;
+  auto h2_dead_end = [&](const State& s) {
+    if (!h2) return false;
+    ++h2_checks;
+    bool dead = h2->dead_end(s, goal, options.deadline);
+    if (dead) ++h2_dead;
+    if (h2_dead == 0 && h2_checks >= options.h2_probe) h2.reset();
+    return dead;
+  };
+
   auto register_node = [&](const State& s, int parent, ActionId action) {
     auto [id, fresh] = registry.insert(s);
     if (fresh) {
@@ -77,7 +90,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   // Evaluates the node's state and puts its successors into the open lists; false on a dead end.
   auto expand = [&](State s, int id) {
     Evaluation e = evaluate_and_learn(task, heuristic, s, goal, stats);
-    if (e.dead_end) return false;
+    if (e.dead_end || h2_dead_end(s)) return false;
     if (!e.learned_facts.empty()) {
       auto [updated, fresh] = registry.insert(s);
       if (fresh) copy_node(id);  // same path, more knowledge
@@ -114,6 +127,11 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   };
 
   try {
+    if (options.h2_dead_ends && task.num_facts() <= options.h2_max_facts &&
+        std::none_of(task.facts.begin(), task.facts.end(), [](const Fact& f) { return f.dynamic; })) {
+      h2 = std::make_unique<H2DeadEndDetector>(task);
+      if (h2->view_facts() > options.h2_max_facts) h2.reset();
+    }
     if (options.use_landmarks && options.goal.empty()) {
       landmarks = std::make_unique<LandmarkGraph>(task, start, options.deadline, options.goal_agenda);
       if (landmarks->size() == 0) landmarks.reset();

@@ -24,6 +24,13 @@ struct BestFirstOptions {
   Deadline deadline;
   TransitionValidator* validator = nullptr;  // optional, see search.h
   long max_states = 30'000'000;              // memory guard: stop (Failed) beyond this many states
+  // Dead ends the relaxation misses: each expanded state is also checked by h^2 (h2_pruning.h), on
+  // tasks with at most `h2_max_facts` facts and none of them dynamic. The check is dropped, for the
+  // rest of the search, when the first `h2_probe` checks find no dead end (deterministic: it
+  // depends on the states searched, not on time).
+  bool h2_dead_ends = true;
+  int h2_max_facts = 1000;
+  long h2_probe = 500;
   // Aim at this conjunction instead of the task's goal; empty: the task's goal. With another goal,
   // an exhausted search proves nothing about the task (the result is then Failed).
   std::vector<FactId> goal;

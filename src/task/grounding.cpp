@@ -916,7 +916,13 @@ Task ground(const pddl::Domain& domain, const pddl::Problem& problem, const Grou
   GroundingStatistics local;
   GroundingStatistics& stats = statistics ? *statistics : local;
   stats = GroundingStatistics{};
-  return Grounder(domain, problem, options, stats).run();
+  Task task = Grounder(domain, problem, options, stats).run();
+  if (options.h2_pruning && options.dynamic_predicates.empty()) {
+    stats.h2 = prune_by_h2(task, options.deadline, options.h2);
+    stats.ground_actions = task.num_actions();
+    stats.facts = task.num_facts();
+  }
+  return task;
 }
 
 }  // namespace htamp::task

@@ -16,6 +16,8 @@
 // state holds and no action adds: for those predicates every atom is treated as possibly true and
 // possibly false, so the actions that mention them are kept, with the literals, and the facts exist
 // in the Task for the caller to set (Task::find_fact, set_fact in successor.h).
+// Finally (without dynamic predicates) the ground task is pruned by h^2 reachability from its initial
+// state (h2_pruning.h), which also proves unsolvable the tasks whose goal h^2 cannot reach.
 #pragma once
 
 #include <cstddef>
@@ -24,6 +26,7 @@
 
 #include "pddl/ast.h"
 #include "task/deadline.h"
+#include "task/h2_pruning.h"
 #include "task/task.h"
 
 namespace htamp::task {
@@ -34,6 +37,11 @@ struct GroundingOptions {
   // A formula whose DNF would exceed this many literals is refused (InputError) instead of
   // exhausting memory.
   size_t max_dnf_literals = 2000000;
+  // After grounding, prune by h^2 reachability (h2_pruning.h): actions that are never applicable,
+  // effects that never fire, and a goal that is unreachable (the task is then proven unsolvable).
+  // Never with dynamic predicates: facts the caller adds during search void the analysis.
+  bool h2_pruning = true;
+  H2PruningOptions h2;
 };
 
 struct GroundingStatistics {
@@ -41,6 +49,7 @@ struct GroundingStatistics {
   int reachability_passes = 0;
   int ground_actions = 0;
   int facts = 0;
+  H2PruningStatistics h2;
 };
 
 // Throws InputError for unknown dynamic predicates or formulas too large to normalize, and

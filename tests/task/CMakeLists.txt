@@ -4,6 +4,7 @@ add_executable(task_test
   ff_heuristic_test.cpp
   search_test.cpp
   validator_test.cpp
+  h2_pruning_test.cpp
   tabletop_test.cpp
   orderings_test.cpp)
 target_link_libraries(task_test PRIVATE htamp_task GTest::gtest_main)

@@ -28,9 +28,9 @@ TEST(Grounding, GripperCountsAndStaticTypePredicatesCompiledAway) {
 }
 
 TEST(Grounding, BlocksCountsFollowRelaxedReachability) {
-  Task t = load(data_file("blocks-domain.pddl"), data_file("blocks-3.pddl")).task;
+  Task t = load(data_file("blocks-domain.pddl"), data_file("blocks-3.pddl"), {}, false).task;
   // pick-up 3, put-down 3, stack 9, unstack 9 (x = y is not excluded by the domain and is reachable
-  // in the relaxation).
+  // in the relaxation; h^2 pruning, off here, removes it: see h2_pruning_test.cpp).
   EXPECT_EQ(t.num_actions(), 24);
   EXPECT_EQ(t.num_facts(), 19);  // on 9, ontable 3, clear 3, holding 3, handempty
 }
@@ -50,8 +50,8 @@ TEST(Grounding, UnreachableActionsAreNotGrounded) {
                   "  (at ?obj ?room) (at-robby ?room) (free ?gripper)) :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))"
                   " (:action drop :parameters (?obj ?room ?gripper) :precondition (and (ball ?obj) (room ?room) (gripper ?gripper)"
                   "  (carry ?obj ?gripper) (at-robby ?room)) :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))"),
-      problem);
-  EXPECT_EQ(l.task.num_actions(), 4);  // only the moves
+      problem, {}, false);
+  EXPECT_EQ(l.task.num_actions(), 4);  // only the moves (h^2 pruning, off here, proves the goal unreachable)
 }
 
 TEST(Grounding, DisjunctivePreconditionIsSplitAndNegationGetsAComplement) {

@@ -76,8 +76,8 @@ TEST(EnforcedHillClimbing, RelaxedDeadEndAtStartIsUnsolvable) {
 
 TEST(EnforcedHillClimbing, GivesUpWhereOnlyCompleteSearchProves) {
   // a on b and b on a: relaxed-solvable, really unsolvable. EHC fails; best-first search exhausts the
-  // 5 reachable states and proves it.
-  testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"));
+  // 5 reachable states and proves it. (h^2 pruning, off here, proves it at grounding.)
+  testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"), {}, false);
   FfHeuristic ff(l.task);
   EXPECT_EQ(enforced_hill_climbing(l.task, ff, initial_state(l.task), EhcOptions{}).status, SearchStatus::Failed);
   PlannerResult r = plan_with_ff_strategy(l.task, ff, initial_state(l.task), PlannerOptions{});
@@ -98,9 +98,11 @@ TEST(BestFirstSearch, SolvesGripperAndSussman) {
 }
 
 TEST(BestFirstSearch, ProvesUnsolvableByExhaustion) {
-  testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"));
+  testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"), {}, false);
   FfHeuristic ff(l.task);
-  SearchResult r = greedy_best_first_search(l.task, ff, initial_state(l.task), BestFirstOptions{});
+  BestFirstOptions o;
+  o.h2_dead_ends = false;  // which sees it at the start
+  SearchResult r = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
   EXPECT_EQ(r.status, SearchStatus::Unsolvable);
   // States: both on the table, holding a, holding b, a on b, b on a.
   EXPECT_EQ(r.statistics.expanded, 5);

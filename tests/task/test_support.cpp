@@ -6,22 +6,26 @@ namespace htamp::task::testing {
 
 std::string data_file(const std::string& name) { return std::string(HTAMP_PDDL_TEST_DATA) + "/" + name; }
 
-Loaded load(const std::string& domain_file, const std::string& problem_file, const std::set<std::string>& dynamic) {
+Loaded load(const std::string& domain_file, const std::string& problem_file, const std::set<std::string>& dynamic,
+            bool h2_pruning) {
   Loaded l;
   l.domain = pddl::read_domain_file(domain_file);
   l.problem = pddl::read_problem_file(problem_file, l.domain);
   GroundingOptions o;
   o.dynamic_predicates = dynamic;
+  o.h2_pruning = h2_pruning;
   l.task = ground(l.domain, l.problem, o);
   return l;
 }
 
-Loaded load_text(const std::string& domain_text, const std::string& problem_text, const std::set<std::string>& dynamic) {
+Loaded load_text(const std::string& domain_text, const std::string& problem_text, const std::set<std::string>& dynamic,
+                 bool h2_pruning) {
   Loaded l;
   l.domain = pddl::parse_domain(domain_text, "domain.pddl");
   l.problem = pddl::parse_problem(problem_text, "problem.pddl", l.domain);
   GroundingOptions o;
   o.dynamic_predicates = dynamic;
+  o.h2_pruning = h2_pruning;
   l.task = ground(l.domain, l.problem, o);
   return l;
 }

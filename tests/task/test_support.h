@@ -18,8 +18,11 @@ struct Loaded {
 };
 
 std::string data_file(const std::string& name);  // tests/pddl/data/<name>
-Loaded load(const std::string& domain_file, const std::string& problem_file, const std::set<std::string>& dynamic = {});
-Loaded load_text(const std::string& domain_text, const std::string& problem_text, const std::set<std::string>& dynamic = {});
+// h2_pruning: GroundingOptions::h2_pruning (off for tests of what the search does without it).
+Loaded load(const std::string& domain_file, const std::string& problem_file, const std::set<std::string>& dynamic = {},
+            bool h2_pruning = true);
+Loaded load_text(const std::string& domain_text, const std::string& problem_text, const std::set<std::string>& dynamic = {},
+                 bool h2_pruning = true);
 
 FactId fact(const Task& task, const std::string& predicate, const std::vector<std::string>& args);
 ActionId action(const Task& task, const std::string& ipc_name);  // "(stack a b)"
