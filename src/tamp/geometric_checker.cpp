@@ -23,8 +23,18 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
   for (int attempt = 0; attempt < sp.attempts; ++attempt) {
     const uint64_t seed = (static_cast<uint64_t>(object) << 40) ^ (static_cast<uint64_t>(slot) << 32) ^
                           (round << 16) ^ (static_cast<uint64_t>(arm) << 8) ^ static_cast<uint64_t>(attempt);
-    const reasoning::PlacementResult p =
-        ctx.reasoner.placement(object, from, ctx.slots.request(object, slot, arm, seed));
+    reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed);
+    // The grasp is given (the object is in the hand): the first tries stay near where it was picked, where
+    // the same hand orientation is known to be reachable.
+    if (held_grasp && attempt < sp.attempts / 2 && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away) {
+      const Eigen::Vector2d lo = (req.center - 0.5 * req.size).cwiseMax(from.translation().head<2>() - Eigen::Vector2d(0.12, 0.12));
+      const Eigen::Vector2d hi = (req.center + 0.5 * req.size).cwiseMin(from.translation().head<2>() + Eigen::Vector2d(0.12, 0.12));
+      if ((hi - lo).minCoeff() > 0.02) {
+        req.center = 0.5 * (lo + hi);
+        req.size = hi - lo;
+      }
+    }
+    const reasoning::PlacementResult p = ctx.reasoner.placement(object, from, req);
     if (!p.ok) continue;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);

@@ -27,7 +27,8 @@ struct Realized {
 
 struct SlotParams {
   double gap = 0.025;                 // placement clearance to every other object's slots (m)
-  double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free)
+  double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free) ...
+  double keep_out_corridor = 0.25;    // ... and along -x towards the robot this far
   double x_min = 0.26, x_max = 0.58;  // away slots, world x
   double y_inner = 0.0, y_outer = 0.48;   // away slots, |y| band on the arm's own side
   int samples = 40;                   // placement samples per attempt

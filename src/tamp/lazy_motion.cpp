@@ -164,8 +164,20 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
       std::vector<int> order;
       auto tg = ctx_.transfer_grasp.find({a.object, a.to_slot, a.arm});
       if (tg != ctx_.transfer_grasp.end()) order.push_back(tg->second);
-      for (int gi : reasoning::candidate_grasps(arm, *at, rs.grasps(a.object), rs.params().max_grasps))
-        if (order.empty() || gi != order.front()) order.push_back(gi);
+      // Then the grasps that also put the object down at one of its other sampled slots, then the rest.
+      std::vector<int> later;
+      for (int gi : reasoning::candidate_grasps(arm, *at, rs.grasps(a.object), rs.params().max_grasps)) {
+        if (!order.empty() && gi == order.front()) continue;
+        bool places = false;
+        const int n_slots = static_cast<int>(g.symbolic().objects[a.object].slots.size());
+        for (int k = 0; k < n_slots && !places; ++k) {
+          const std::optional<Pose> p = ctx_.slots.pose(a.object, k);
+          if (k == a.to_slot || !p || !rs.pick(w, arm, a.object, *at, gi).free()) continue;
+          places = rs.place(w, arm, a.object, *p, gi).free();
+        }
+        (places ? order : later).push_back(gi);
+      }
+      order.insert(order.end(), later.begin(), later.end());
       int grasp = -1, tried = 0;
       std::optional<std::vector<ArmConfig>> path;
       std::set<std::string> blockers;
@@ -246,6 +258,9 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
           to = ctx_.slots.pose(a.object, a.to_slot);
         }
         const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
+        if (std::getenv("HTAMP_DEBUG"))
+          std::fprintf(stderr, "  place attempt %d grasp %d: kinematic %d hard %d movable %zu\n", attempt, grasp,
+                       pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
         if (!pl.free()) {
           if (attempt == 0) blockers.insert(pl.contacts.movable.begin(), pl.contacts.movable.end());
           continue;

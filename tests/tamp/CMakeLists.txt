@@ -11,3 +11,8 @@ if(TARGET htamp)
   add_dependencies(tamp_cli_test htamp)
   gtest_discover_tests(tamp_cli_test DISCOVERY_TIMEOUT 30)
 endif()
+
+# Heavy: the 20-seed pick-and-place sweep in physics (ctest -L heavy).
+add_executable(tamp_heavy_test heavy_test.cpp)
+target_link_libraries(tamp_heavy_test PRIVATE htamp_tamp GTest::gtest_main)
+gtest_discover_tests(tamp_heavy_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS heavy)
