@@ -1,9 +1,10 @@
 # What CI checks on every change (tests/harness, CTest test harness_ci_sweep): scenes are planned by
-# HTAMP and run in MuJoCo, and each group must reach its success rate in physics.
+# HTAMP and run in MuJoCo, each group must reach its success rate in physics, and a scene planned twice
+# with the same seed must give the same plan (scene 1 is listed twice for that).
 name: ci
 timeout: 60
 trials: 5
 planner_seeds: [1]
 execute: true
 groups:
-  - {label: pick-place, pick_place: {seeds: [1, 2, 3, 4, 5]}, require: 1.0}
+  - {label: pick-place, pick_place: {seeds: [1, 2, 3, 4, 5, 1]}, require: 1.0}

@@ -1,6 +1,7 @@
 // Commands of the harness: `htamp sweep CONFIG` runs an experiment (HTAMP, then MuJoCo) and writes
 // runs.csv, report.md and the plans; `htamp report RUNS.csv` makes the report again from a runs file.
-// sweep's exit code is 1 when a group misses the success rate its config requires — the check CI makes.
+// sweep's exit code is 1 when a group misses the success rate its config requires, or when a (scene, seed)
+// pair planned twice gave two plans — the checks CI makes.
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -35,7 +36,14 @@ void register_harness_commands(CLI::App& app, CommandContext& ctx) {
     for (const harness::GroupCheck& c : r.checks)
       std::cout << "check " << c.label << ": success " << c.achieved * 100 << " % (required " << c.required * 100
                 << " %) " << (c.met ? "met" : "NOT MET") << "\n";
-    ctx.exit_code = r.requirements_met() ? kOk : kNegative;
+    // A repeated (scene, seed) pair that planned differently breaks the determinism promise: a failed check too.
+    bool deterministic = true;
+    for (const harness::GroupSummary& g : harness::summarize(r.runs)) {
+      if (g.deterministic) continue;
+      deterministic = false;
+      std::cout << "check " << g.label << ": the same scene and seed gave different plans: NOT MET\n";
+    }
+    ctx.exit_code = r.requirements_met() && deterministic ? kOk : kNegative;
   });
 
   struct ReportArgs {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <sstream>
 
 #include "harness/paper_results.h"
@@ -60,6 +61,7 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
         lengths.push_back(r->plan_length);
         auto key = std::make_pair(r->scene_seed, r->planner_seed);
         auto [it, fresh] = hash_of.emplace(key, r->plan_hash);
+        if (!fresh) ++g.repeated_pairs;
         if (!fresh && it->second != r->plan_hash) g.deterministic = false;
       }
     }
@@ -137,12 +139,21 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
          << " | " << fmt("%.3f", g.median_total) << " | " << fmt("%.3f", g.max_total) << " | "
          << fmt("%.0f", g.median_plan_length) << " |\n";
     }
-    md << "\nPaper, Fig. 1 tray/shelf scene: a " << paper.plan_length << "-action plan, success "
-       << fmt("%.0f", paper.success) << " % over " << paper.runs << " runs (no planning time given).\n\n";
+    bool tray_shelf = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) {
+      return r.problem.find("tray") != std::string::npos || r.label.find("tray") != std::string::npos;
+    });
+    if (tray_shelf)
+      md << "\nPaper, Fig. 1 tray/shelf scene: a " << paper.plan_length << "-action plan, success "
+         << fmt("%.0f", paper.success) << " % over " << paper.runs << " runs (no planning time given).\n";
+    md << "\n";
   }
   bool deterministic = std::all_of(groups.begin(), groups.end(), [](const GroupSummary& g) { return g.deterministic; });
-  md << "Determinism: " << (deterministic ? "every repeated (scene, seed) pair gave the same plan."
-                                          : "**some repeated (scene, seed) pairs gave different plans.**")
+  int repeated = std::accumulate(groups.begin(), groups.end(), 0,
+                                 [](int n, const GroupSummary& g) { return n + g.repeated_pairs; });
+  md << "Determinism: "
+     << (!deterministic ? "**some repeated (scene, seed) pairs gave different plans.**"
+         : repeated > 0 ? "every repeated (scene, seed) pair gave the same plan (" + std::to_string(repeated) + " repeats)."
+                        : "no (scene, seed) pair was planned twice in these runs.")
      << "\n";
   return md.str();
 }

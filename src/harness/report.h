@@ -24,6 +24,7 @@ struct GroupSummary {
   double mean_reachability = 0, mean_spatial = 0, mean_manipulation = 0;
   double median_plan_length = 0;
   bool deterministic = true;    // runs with the same scene and planner seed have the same plan hash
+  int repeated_pairs = 0;       // solved runs whose (scene, planner seed) was solved before in the group
 };
 
 // Groups in order of first appearance.

@@ -110,6 +110,7 @@ TEST(Report, SummaryCountsSuccessesAndTimes) {
 TEST(Report, RepeatedSeedWithAnotherPlanIsFlagged) {
   std::vector<RunRecord> runs = {run("c", 15, 1, 1, true, 0.2, "x"), run("c", 15, 1, 1, true, 0.2, "y")};
   EXPECT_FALSE(summarize(runs)[0].deterministic);
+  EXPECT_EQ(summarize(runs)[0].repeated_pairs, 1);
   std::string md = markdown_report(runs, "t");
   EXPECT_NE(md.find("gave different plans"), std::string::npos);
 }
@@ -127,6 +128,9 @@ TEST(Report, TablesStandBesideThePapersNumbers) {
   EXPECT_NE(md.find("| tray-shelf | 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("33-action plan"), std::string::npos);
   EXPECT_FALSE(paper_clutter_row(17).has_value());
+  EXPECT_NE(md.find("no (scene, seed) pair was planned twice"), std::string::npos);
+  // The Fig. 1 line only where the tray/shelf scene was run.
+  EXPECT_EQ(markdown_report({run("pick-place", 2, 1, 1, true, 0.1)}, "t").find("33-action"), std::string::npos);
 }
 
 }  // namespace
