@@ -27,8 +27,9 @@ using task::SolveOutcome;
 
 task::SearchMode parse_mode(const std::string& s) {
   if (s == "ehc") return task::SearchMode::EnforcedHillClimbing;
+  if (s == "ehc-only") return task::SearchMode::EnforcedHillClimbingOnly;
   if (s == "gbfs") return task::SearchMode::BestFirst;
-  throw InputError("--search must be 'ehc' or 'gbfs', not '" + s + "'");
+  throw InputError("--search must be 'ehc', 'ehc-only' or 'gbfs', not '" + s + "'");
 }
 
 int exit_code_for(SolveOutcome::Kind k) {
@@ -42,7 +43,7 @@ int exit_code_for(SolveOutcome::Kind k) {
     case SolveOutcome::Kind::BadInput:
       return kBadInput;
     case SolveOutcome::Kind::Failed:
-      return kTimeout;  // a resource limit other than time (state memory guard)
+      return kTimeout;  // gave up without a proof: the state memory guard, or ehc-only without fall-back
   }
   return kBadInput;
 }
@@ -209,7 +210,7 @@ void register_pddl_commands(CLI::App& app, CommandContext& ctx) {
   CLI::App* plan = app.add_subcommand("pddl", "Plan with FF on a PDDL domain and problem; exit 0 plan, 1 unsolvable, 2 bad input, 3 time-out");
   plan->add_option("domain", pddl_args->domain, "PDDL domain file")->required();
   plan->add_option("problem", pddl_args->problem, "PDDL problem file")->required();
-  plan->add_option("--search", pddl_args->search, "ehc (enforced hill-climbing, best-first fall-back) or gbfs");
+  plan->add_option("--search", pddl_args->search, "ehc (enforced hill-climbing, best-first fall-back), ehc-only (no fall-back) or gbfs");
   plan->add_option("--timeout", pddl_args->timeout, "time limit in seconds (0: none)");
   plan->add_option("--dynamic", pddl_args->dynamic, "predicates added during search (kept by grounding)");
   plan->callback([pddl_args, &ctx] { run_pddl(*pddl_args, ctx); });
@@ -227,7 +228,7 @@ void register_pddl_commands(CLI::App& app, CommandContext& ctx) {
   b->add_option("--domain", bench->domains, "only these domains (default: all)");
   b->add_option("--timeout", bench->timeout, "seconds per instance");
   b->add_option("--out", bench->out, "write <domain>.csv and summary.md here");
-  b->add_option("--search", bench->search, "ehc or gbfs");
+  b->add_option("--search", bench->search, "ehc, ehc-only or gbfs");
   b->add_option("--max-instances", bench->max_instances, "only the first N instances of each domain");
   b->callback([bench, &ctx] { run_bench(*bench, ctx); });
 }

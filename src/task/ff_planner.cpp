@@ -89,7 +89,7 @@ SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& s
 PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, const State& start, const PlannerOptions& options) {
   PlannerResult out;
   SearchStatistics total;
-  if (options.mode == SearchMode::EnforcedHillClimbing) {
+  if (options.mode != SearchMode::BestFirst) {
     const bool agenda_possible = options.goal_agenda && heuristic.supports_other_goals();
     std::vector<std::vector<FactId>> agenda{task.goal};
     if (agenda_possible) agenda = compute_goal_agenda(task);
@@ -106,7 +106,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
       }
       total += r.statistics;
     }
-    if (r.status != SearchStatus::Failed) {
+    if (r.status != SearchStatus::Failed || options.mode == SearchMode::EnforcedHillClimbingOnly) {
       out.result = std::move(r);
       out.result.statistics = total;
       return out;

@@ -8,7 +8,10 @@
 
 namespace htamp::task {
 
-enum class SearchMode { EnforcedHillClimbing, BestFirst };
+// EnforcedHillClimbing: FF's recipe (EHC, then best-first when it fails). EnforcedHillClimbingOnly: the
+// same without the fall-back — Failed instead — for callers whose transitions are expensive to validate
+// (HTAMP motion-plans each), which prefer a restart with new geometry to a complete search.
+enum class SearchMode { EnforcedHillClimbing, EnforcedHillClimbingOnly, BestFirst };
 
 struct PlannerOptions {
   SearchMode mode = SearchMode::EnforcedHillClimbing;

@@ -97,5 +97,19 @@ TEST(FfPlanner, DetoursSolveWhatTheGoalAgendaCannot) {
   EXPECT_TRUE(is_goal(l.task, s));
 }
 
+TEST(FfPlanner, EnforcedHillClimbingOnlyGivesUpInsteadOfFallingBack) {
+  // a on b and b on a: EHC fails; without the fall-back nothing is proven (h^2 pruning off, it would
+  // prove this at grounding).
+  testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"), {}, false);
+  FfHeuristic ff(l.task);
+  PlannerOptions o;
+  o.mode = SearchMode::EnforcedHillClimbingOnly;
+  PlannerResult r = plan_with_ff_strategy(l.task, ff, initial_state(l.task), o);
+  EXPECT_EQ(r.result.status, SearchStatus::Failed);
+  EXPECT_FALSE(r.used_fallback);
+  o.mode = SearchMode::EnforcedHillClimbing;
+  EXPECT_EQ(plan_with_ff_strategy(l.task, ff, initial_state(l.task), o).result.status, SearchStatus::Unsolvable);
+}
+
 }  // namespace
 }  // namespace htamp::task
