@@ -30,7 +30,7 @@ struct BestFirstOptions {
   // depends on the states searched, not on time).
   bool h2_dead_ends = true;
   int h2_max_facts = 1000;
-  long h2_probe = 500;
+  long h2_probe = 200;
   // Aim at this conjunction instead of the task's goal; empty: the task's goal. With another goal,
   // an exhausted search proves nothing about the task (the result is then Failed).
   std::vector<FactId> goal;

@@ -16,8 +16,8 @@
 // state holds and no action adds: for those predicates every atom is treated as possibly true and
 // possibly false, so the actions that mention them are kept, with the literals, and the facts exist
 // in the Task for the caller to set (Task::find_fact, set_fact in successor.h).
-// Finally (without dynamic predicates) the ground task is pruned by h^2 reachability from its initial
-// state (h2_pruning.h), which also proves unsolvable the tasks whose goal h^2 cannot reach.
+// Finally (without dynamic predicates) h^2 reachability from the initial state (h2_pruning.h) proves
+// unsolvable the tasks whose goal it cannot reach, and optionally prunes the task.
 #pragma once
 
 #include <cstddef>
@@ -37,8 +37,8 @@ struct GroundingOptions {
   // A formula whose DNF would exceed this many literals is refused (InputError) instead of
   // exhausting memory.
   size_t max_dnf_literals = 2000000;
-  // After grounding, prune by h^2 reachability (h2_pruning.h): actions that are never applicable,
-  // effects that never fire, and a goal that is unreachable (the task is then proven unsolvable).
+  // After grounding, h^2 reachability (h2_pruning.h): a goal it cannot reach proves the task
+  // unsolvable; with h2.prune_actions, actions never applicable and effects never firing go too.
   // Never with dynamic predicates: facts the caller adds during search void the analysis.
   bool h2_pruning = true;
   H2PruningOptions h2;

@@ -163,6 +163,7 @@ H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2Pr
     return finish();
   }
 
+  if (!options.prune_actions) return finish();
   std::vector<GroundAction> kept;
   kept.reserve(task.actions.size());
   for (GroundAction& a : task.actions) {

@@ -30,6 +30,10 @@ struct H2PruningOptions {
   long max_operators = 200000;
   // Time allowed for the h^2 fixpoint; when it runs out, the task is left as it is.
   double budget_seconds = 5.0;
+  // Also remove the actions and effects h^2 proves useless. Off by default: measured on elevator,
+  // the smaller task misleads enforced hill-climbing more often than it helps (instances 110, 125
+  // fall back to best-first search); the proof of an unreachable goal is always made.
+  bool prune_actions = false;
 };
 
 struct H2PruningStatistics {

@@ -30,7 +30,7 @@ TEST(Grounding, GripperCountsAndStaticTypePredicatesCompiledAway) {
 TEST(Grounding, BlocksCountsFollowRelaxedReachability) {
   Task t = load(data_file("blocks-domain.pddl"), data_file("blocks-3.pddl"), {}, false).task;
   // pick-up 3, put-down 3, stack 9, unstack 9 (x = y is not excluded by the domain and is reachable
-  // in the relaxation; h^2 pruning, off here, removes it: see h2_pruning_test.cpp).
+  // in the relaxation; h^2 pruning removes it when asked to: see h2_pruning_test.cpp).
   EXPECT_EQ(t.num_actions(), 24);
   EXPECT_EQ(t.num_facts(), 19);  // on 9, ontable 3, clear 3, holding 3, handempty
 }

@@ -76,7 +76,11 @@ TEST(H2Pruning, KeepsTheSolvableVariantSolvable) {
 
 TEST(H2Pruning, PrunesWhatNoReachableStateAllows) {
   // stack x x needs holding x and clear x together: mutex, so it goes, and unstack x x with it.
-  Task t = testing::load(testing::data_file("blocks-domain.pddl"), testing::data_file("blocks-3.pddl")).task;
+  testing::Loaded b = testing::load(testing::data_file("blocks-domain.pddl"), testing::data_file("blocks-3.pddl"));
+  EXPECT_EQ(b.task.num_actions(), 24);  // by default only an unreachable goal changes the task
+  GroundingOptions o;
+  o.h2.prune_actions = true;
+  Task t = ground(b.domain, b.problem, o);
   EXPECT_EQ(t.num_actions(), 24 - 6);
   EXPECT_THROW(testing::action(t, "(stack a a)"), std::runtime_error);
   // a on b and b on a: mutex goals.
