@@ -63,13 +63,6 @@ void split(const Task& view, const GroundAction& source, size_t i, GroundAction&
   }
 }
 
-bool pairwise_reachable(const MutexTable& m, const std::vector<FactId>& facts) {
-  for (size_t x = 0; x < facts.size(); ++x)
-    for (size_t y = x; y < facts.size(); ++y)
-      if (m.mutex(facts[x], facts[y])) return false;
-  return true;
-}
-
 }  // namespace
 
 Task compile_conditional_effects(const Task& task, int max_variants_per_action) {
@@ -109,7 +102,7 @@ Task compile_conditional_effects(const Task& task, int max_variants_per_action) 
 }
 
 H2DeadEndDetector::H2DeadEndDetector(const Task& task, int max_variants_per_action)
-    : task_(task), view_(compile_conditional_effects(task, max_variants_per_action)) {}
+    : task_(task), view_(compile_conditional_effects(task, max_variants_per_action)), h2_(view_, view_.num_facts()) {}
 
 bool H2DeadEndDetector::dead_end(const State& s, const std::vector<FactId>& goal, const Deadline& deadline) const {
   State v(view_.num_facts());
@@ -117,8 +110,7 @@ bool H2DeadEndDetector::dead_end(const State& s, const std::vector<FactId>& goal
     if (s.test(f)) v.set(f);
   for (FactId f = task_.num_facts(); f < view_.num_facts(); ++f)
     if (!s.test(view_.facts[f].complement)) v.set(f);  // a complement the view added
-  MutexTable m(view_, v, deadline, view_.num_facts());
-  return m.computed() && !pairwise_reachable(m, goal);
+  return !h2_.pairwise_reachable_from(v, goal, deadline);
 }
 
 H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2PruningOptions& options) {
@@ -153,7 +145,7 @@ H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2Pr
   for (FactId f = 0; f < task.num_facts(); ++f)
     if (!m.reachable(f)) ++stats.unreachable_facts;
 
-  if (!pairwise_reachable(m, task.goal)) {
+  if (!m.pairwise_reachable(task.goal)) {
     stats.goal_unreachable = true;
     stats.pruned_actions = task.num_actions();
     task.actions.clear();
@@ -167,7 +159,7 @@ H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2Pr
   std::vector<GroundAction> kept;
   kept.reserve(task.actions.size());
   for (GroundAction& a : task.actions) {
-    if (!pairwise_reachable(m, a.pre)) {
+    if (!m.pairwise_reachable(a.pre)) {
       ++stats.pruned_actions;
       continue;
     }
@@ -178,7 +170,7 @@ H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2Pr
         v.insert(v.end(), e.condition.begin(), e.condition.end());
         return v;
       }());
-      if (pairwise_reachable(m, both))
+      if (m.pairwise_reachable(both))
         effects.push_back(std::move(e));
       else
         ++stats.pruned_effects;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "task/deadline.h"
+#include "task/mutexes.h"
 #include "task/state.h"
 #include "task/task.h"
 
@@ -58,6 +59,7 @@ class H2DeadEndDetector {
  private:
   const Task& task_;
   Task view_;
+  H2Reachability h2_;  // over view_, compiled once
 };
 
 // The STRIPS view h^2 runs on: the same facts (same ids) plus a complement for every primary fact

@@ -20,28 +20,26 @@ void effective(const Task& task, const std::vector<FactId>& add, const std::vect
   }
 }
 
-struct Part {
-  std::vector<FactId> pre;   // precondition (and effect condition)
-  std::vector<FactId> add;   // facts this part makes true
-  std::vector<FactId> del;   // facts certainly false afterwards when this part fires
-};
-
 }  // namespace
 
 MutexTable::MutexTable(const Task& task, const State& start, const Deadline& deadline, int max_facts) {
+  *this = H2Reachability(task, max_facts).run(start, deadline);
+}
+
+bool MutexTable::pairwise_reachable(const std::vector<FactId>& facts) const {
+  for (size_t x = 0; x < facts.size(); ++x)
+    for (size_t y = x; y < facts.size(); ++y)
+      if (mutex(facts[x], facts[y])) return false;
+  return true;
+}
+
+H2Reachability::H2Reachability(const Task& task, int max_facts) {
   const int n = task.num_facts();
   if (n == 0 || n > max_facts) return;
   n_ = n;
   words_ = (static_cast<size_t>(n) + 63) / 64;
-  pairs_.assign(static_cast<size_t>(n) * words_, 0);
-  auto row = [&](FactId f) { return pairs_.data() + static_cast<size_t>(f) * words_; };
-  auto test = [&](FactId a, FactId b) { return (row(a)[b >> 6] >> (b & 63)) & 1u; };
-
-  // Per action: the unconditional part and one part per conditional effect; `co_added` are all the
+  // Per action: the unconditional part and one part per conditional effect; co_added_ holds all the
   // facts the action may add together (every effect may fire).
-  std::vector<Part> parts;
-  std::vector<std::vector<uint64_t>> co_added;
-  std::vector<int> action_of_part;
   for (const GroundAction& a : task.actions) {
     std::vector<uint64_t> all(words_, 0);
     Part base;
@@ -69,45 +67,71 @@ MutexTable::MutexTable(const Task& task, const State& start, const Deadline& dea
         if (std::find(p.add.begin(), p.add.end(), f) == p.add.end()) del.push_back(f);
       p.del = std::move(del);
       if (p.add.empty()) continue;
-      parts.push_back(std::move(p));
-      action_of_part.push_back(static_cast<int>(co_added.size()));
+      p.action = static_cast<int>(co_added_.size());
+      parts_.push_back(std::move(p));
     }
-    co_added.push_back(std::move(all));
+    co_added_.push_back(std::move(all));
   }
+}
+
+MutexTable H2Reachability::run(const State& start, const Deadline& deadline) const {
+  MutexTable table;
+  if (usable()) fixpoint(table, start, deadline, nullptr);
+  return table;
+}
+
+bool H2Reachability::pairwise_reachable_from(const State& start, const std::vector<FactId>& facts,
+                                             const Deadline& deadline) const {
+  if (!usable()) return true;
+  MutexTable table;
+  fixpoint(table, start, deadline, &facts);
+  return table.pairwise_reachable(facts);
+}
+
+void H2Reachability::fixpoint(MutexTable& table, const State& start, const Deadline& deadline,
+                              const std::vector<FactId>* stop_facts) const {
+  const int n = n_;
+  const size_t words = words_;
+  table.n_ = n;
+  table.words_ = words;
+  std::vector<uint64_t>& pairs = table.pairs_;
+  pairs.assign(static_cast<size_t>(n) * words, 0);
+  auto row = [&](FactId f) { return pairs.data() + static_cast<size_t>(f) * words; };
+  auto test = [&](FactId a, FactId b) { return (row(a)[b >> 6] >> (b & 63)) & 1u; };
 
   for (FactId a = 0; a < n; ++a)
     if (start.test(a))
       for (FactId b = 0; b < n; ++b)
         if (start.test(b)) row(a)[b >> 6] |= uint64_t{1} << (b & 63);
 
-  std::vector<uint64_t> survivors(words_);
+  std::vector<uint64_t> survivors(words);
   for (bool changed = true; changed;) {
     deadline.check();
+    if (stop_facts && table.pairwise_reachable(*stop_facts)) return;
     changed = false;
-    for (size_t i = 0; i < parts.size(); ++i) {
-      const Part& p = parts[i];
+    for (const Part& p : parts_) {
       bool applicable = true;
       for (size_t x = 0; x < p.pre.size() && applicable; ++x)
         for (size_t y = x; y < p.pre.size() && applicable; ++y) applicable = test(p.pre[x], p.pre[y]);
       if (!applicable) continue;
       // Facts that can hold together with the whole precondition and survive the part.
       if (p.pre.empty()) {
-        for (size_t w = 0; w < words_; ++w) survivors[w] = 0;
+        for (size_t w = 0; w < words; ++w) survivors[w] = 0;
         for (FactId f = 0; f < n; ++f)
           if (test(f, f)) survivors[f >> 6] |= uint64_t{1} << (f & 63);
       } else {
         const uint64_t* first = row(p.pre[0]);
-        std::copy(first, first + words_, survivors.begin());
+        std::copy(first, first + words, survivors.begin());
         for (size_t x = 1; x < p.pre.size(); ++x) {
           const uint64_t* r = row(p.pre[x]);
-          for (size_t w = 0; w < words_; ++w) survivors[w] &= r[w];
+          for (size_t w = 0; w < words; ++w) survivors[w] &= r[w];
         }
       }
       for (FactId f : p.del) survivors[f >> 6] &= ~(uint64_t{1} << (f & 63));
-      const std::vector<uint64_t>& together = co_added[action_of_part[i]];
+      const std::vector<uint64_t>& together = co_added_[p.action];
       for (FactId f : p.add) {
         uint64_t* r = row(f);
-        for (size_t w = 0; w < words_; ++w) {
+        for (size_t w = 0; w < words; ++w) {
           uint64_t bits = r[w] | survivors[w] | together[w];
           if (bits != r[w]) {
             // Keep the matrix symmetric: every new bit b in row f also sets bit f in row b.
