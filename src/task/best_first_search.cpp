@@ -60,16 +60,8 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   std::vector<LandmarkGraph::Reached> reached;  // per node, when landmarks are used
 
   // h^2 dead-end checks (see BestFirstOptions::h2_dead_ends).
-  std::unique_ptr<H2DeadEndDetector> h2;
-  long h2_checks = 0, h2_dead = 0;
-  auto h2_dead_end = [&](const State& s) {
-    if (!h2) return false;
-    ++h2_checks;
-    bool dead = h2->dead_end(s, goal, options.deadline);
-    if (dead) ++h2_dead;
-    if (h2_dead == 0 && h2_checks >= options.h2_probe) h2.reset();
-    return dead;
-  };
+  std::unique_ptr<ProbedH2DeadEnds> h2;
+  auto h2_dead_end = [&](const State& s) { return h2 && h2->dead_end(s, goal, options.deadline); };
 
   auto register_node = [&](const State& s, int parent, ActionId action) {
     auto [id, fresh] = registry.insert(s);
@@ -127,11 +119,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   };
 
   try {
-    if (options.h2_dead_ends && task.num_facts() <= options.h2_max_facts &&
-        std::none_of(task.facts.begin(), task.facts.end(), [](const Fact& f) { return f.dynamic; })) {
-      h2 = std::make_unique<H2DeadEndDetector>(task);
-      if (h2->view_facts() > options.h2_max_facts) h2.reset();
-    }
+    if (options.h2_dead_ends) h2 = std::make_unique<ProbedH2DeadEnds>(task, options.h2_max_facts, options.h2_probe);
     if (options.use_landmarks && options.goal.empty()) {
       landmarks = std::make_unique<LandmarkGraph>(task, start, options.deadline, options.goal_agenda);
       if (landmarks->size() == 0) landmarks.reset();

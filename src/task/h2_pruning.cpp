@@ -113,6 +113,22 @@ bool H2DeadEndDetector::dead_end(const State& s, const std::vector<FactId>& goal
   return !h2_.pairwise_reachable_from(v, goal, deadline);
 }
 
+ProbedH2DeadEnds::ProbedH2DeadEnds(const Task& task, int max_facts, long probe) : probe_(probe) {
+  if (task.num_facts() > max_facts || std::any_of(task.facts.begin(), task.facts.end(), [](const Fact& f) { return f.dynamic; }))
+    return;
+  detector_ = std::make_unique<H2DeadEndDetector>(task);
+  if (detector_->view_facts() > max_facts) detector_.reset();
+}
+
+bool ProbedH2DeadEnds::dead_end(const State& s, const std::vector<FactId>& goal, const Deadline& deadline) {
+  if (!detector_) return false;
+  ++checks_;
+  bool dead = detector_->dead_end(s, goal, deadline);
+  if (dead) ++dead_;
+  if (dead_ == 0 && checks_ >= probe_) detector_.reset();
+  return dead;
+}
+
 H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2PruningOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();

@@ -14,6 +14,8 @@
 // effects that never fire are removed. Fact ids do not change.
 #pragma once
 
+#include <memory>
+
 #include <vector>
 
 #include "task/deadline.h"
@@ -60,6 +62,23 @@ class H2DeadEndDetector {
   const Task& task_;
   Task view_;
   H2Reachability h2_;  // over view_, compiled once
+};
+
+// H2DeadEndDetector as a search uses it: only on tasks with at most `max_facts` facts (in the view)
+// and none of them dynamic (facts learned during search are outside h^2's model), and dropped for good
+// once the first `probe` checks have found no dead end — deterministic, and nearly free where h_FF
+// already sees every dead end. One object may serve several searches in a row.
+class ProbedH2DeadEnds {
+ public:
+  ProbedH2DeadEnds(const Task& task, int max_facts, long probe);
+  bool active() const { return detector_ != nullptr; }
+  bool dead_end(const State& s, const std::vector<FactId>& goal, const Deadline& deadline);
+  long checks() const { return checks_; }
+  long dead_ends() const { return dead_; }
+
+ private:
+  std::unique_ptr<H2DeadEndDetector> detector_;
+  long probe_ = 0, checks_ = 0, dead_ = 0;
 };
 
 // The STRIPS view h^2 runs on: the same facts (same ids) plus a complement for every primary fact
