@@ -135,10 +135,11 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
   };
 
   // The ring: evenly spaced blockers facing the target, each its own random gap away; where neighbours
-  // would come closer than ring_neighbour_gap the whole ring moves out in small steps. Bigger rings use
-  // narrower blockers so they stay tight.
-  const int ring_size = std::min(params.objects, params.objects < 25 ? 6 : params.objects < 35 ? 7 : 8);
-  const double ring_w_max = ring_size <= 6 ? 0.040 : ring_size == 7 ? 0.036 : 0.032;
+  // would come closer than ring_neighbour_gap (room for a finger) the whole ring moves out in small steps.
+  // From N = 25 a ring of 7 narrower blockers (rings of 8 with finger-wide gaps left the N = 35 tables
+  // emptier than the N = 30 ones).
+  const int ring_size = std::min(params.objects, params.objects < 25 ? 6 : 7);
+  const double ring_w_max = ring_size <= 6 ? 0.040 : 0.036;
   const double phase = rng.uniform(0, 2 * kPi / ring_size);
   std::vector<MovableObject> ring;
   std::vector<double> ring_gap;
@@ -146,7 +147,7 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
     ring.push_back(random_object(rng, next_name(), 0.085, 0.12, 0.025, ring_w_max));
     ring_gap.push_back(rng.uniform(params.ring_gap_min, params.ring_gap_max));
   }
-  constexpr double kRingNeighbourGap = 0.004;
+  const double kRingNeighbourGap = params.ring_neighbour_gap;
   for (double extra = 0;; extra += 0.002) {
     if (extra > 0.1) throw InputError("clutter: cannot close the ring around the target");
     for (int i = 0; i < ring_size; ++i) {
@@ -187,6 +188,26 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
   std::vector<UprightSolid> placed;
   for (const MovableObject& m : p.movable) placed.push_back(solid_of(m));
 
+  // Each corridor ring blocker's grasp from outside: its fingers must miss the target and the other ring
+  // blockers (else try another stream), and its hand path is kept free of the objects placed below.
+  std::vector<UprightSolid> keep_out{corridor};
+  for (const std::string& name : scene.corridor_ring) {
+    const MovableObject& b = *p.find_movable(name);
+    const std::vector<Grasp> bg = object_grasps(p, b);
+    const Grasp* g = ring_grasp(bg, b, p.movable[0]);
+    if (!g) throw PlacementJam{};
+    UprightSolid hand = side_grasp_hand_solid(b.pose, *g, params.ring_grasp_path);
+    const auto bf = side_grasp_finger_solids(b.pose, *g, params.ring_finger_margin);
+    for (const MovableObject& m : p.movable) {
+      if (m.name == b.name) continue;
+      const UprightSolid sm = solid_of(m);
+      if (solids_overlap(bf[0], sm, kOverlapTolerance) || solids_overlap(bf[1], sm, kOverlapTolerance) ||
+          solids_overlap(hand, sm, kOverlapTolerance))
+        throw PlacementJam{};
+    }
+    keep_out.push_back(hand);
+  }
+
   // Rejection sampling of a pose whose whole footprint is inside the zone, off the corridor and min_gap
   // clear of everything placed so far.
   auto place = [&](MovableObject o, double x_lo, double x_hi, double y_lo, double y_hi) {
@@ -199,7 +220,7 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
       o.pose = upright(x, y, z0 + 0.5 * o.height(), yaw);
       const UprightSolid s = solid_of(o);
       if (!footprint_inside(s, zone, zone_size, 0.0)) continue;
-      if (footprints_overlap(s, corridor, 0.0)) continue;
+      if (!clear_of(s, keep_out, params.min_gap)) continue;
       if (!clear_of(s, placed, params.min_gap)) continue;
       placed.push_back(s);
       p.movable.push_back(o);
@@ -257,12 +278,30 @@ std::array<UprightSolid, 2> side_grasp_finger_solids(const Pose& world_T_object,
   return fingers;
 }
 
+const Grasp* ring_grasp(const std::vector<Grasp>& grasps, const MovableObject& blocker, const MovableObject& target) {
+  const Eigen::Vector2d to_target = (target.pose.translation() - blocker.pose.translation()).head<2>();
+  const double want = std::atan2(to_target.y(), to_target.x());
+  const Grasp* best = nullptr;
+  double best_err = 1e9;
+  for (const Grasp& g : grasps) {
+    if (g.kind != Grasp::Kind::Side) continue;
+    const Eigen::Vector3d a = blocker.pose.linear() * g.approach();
+    const double err = std::abs(std::remainder(std::atan2(a.y(), a.x()) - want, 2 * kPi)) +
+                       1e-3 * std::abs(g.height - 0.5 * blocker.height());
+    if (err < best_err - 1e-9) {
+      best_err = err;
+      best = &g;
+    }
+  }
+  return best;
+}
+
 ClutterScene generate_clutter(const ClutterParams& params) {
   if (params.objects < 1 || params.objects > 60)
     throw InputError("clutter: --objects must lie in 1..60, got " + std::to_string(params.objects));
   // Rejection sampling can jam when the table is full; a few fresh streams (still a function of the seed)
   // get past that.
-  constexpr int kStreams = 16;
+  constexpr int kStreams = 48;
   for (int stream = 0; stream < kStreams; ++stream) {
     try {
       return generate_clutter_once(params, static_cast<uint64_t>(stream));
@@ -302,6 +341,24 @@ std::string check_clutter_construction(const ClutterScene& scene, const GripperG
     if (!hit) { one_free = true; break; }
   }
   if (!one_free) return "no side grasp of the target is free after moving the corridor's ring blockers";
+  // Each corridor ring blocker can be grasped from outside in the initial scene: hand path and open fingers
+  // touch no other object.
+  for (const std::string& name : scene.corridor_ring) {
+    const MovableObject* b = p.find_movable(name);
+    if (!b) return "missing corridor ring blocker " + name;
+    const std::vector<Grasp> bg = object_grasps(p, *b, gripper);
+    const Grasp* g = ring_grasp(bg, *b, *target);
+    if (!g) return "corridor ring blocker " + name + " has no side grasp";
+    const UprightSolid hand = side_grasp_hand_solid(b->pose, *g, 0.10, gripper);
+    const auto fingers = side_grasp_finger_solids(b->pose, *g, 0.0, gripper);
+    for (const MovableObject& m : p.movable) {
+      if (m.name == name) continue;
+      const UprightSolid sm = solid_of(m);
+      if (solids_overlap(hand, sm, kOverlapTolerance) || solids_overlap(fingers[0], sm, kOverlapTolerance) ||
+          solids_overlap(fingers[1], sm, kOverlapTolerance))
+        return "grasp " + g->name + " of corridor ring blocker " + name + " touches " + m.name;
+    }
+  }
   for (const std::string& n : scene.left_only)
     if (!p.find_movable(n)) return "missing left-only object " + n;
   for (const std::string& n : scene.right_only)

@@ -8,6 +8,9 @@
 //    a blocker, so the target is not graspable until some blockers are moved;
 //  - an approach corridor from the robot's side is kept free of everything but the ring, so once its ring
 //    blockers are moved the target can be grasped;
+//  - neighbouring ring blockers stand ring_neighbour_gap apart, and each corridor ring blocker has a side
+//    grasp from outside (approach towards the target) whose hand path and open fingers touch no other
+//    object, so the corridor ring blockers can be moved one after another;
 //  - some objects stand far left (only the left arm reaches them) and far right (only the right arm);
 //  - the other objects fill the workspace at random with small gaps, so a larger N leaves less free space
 //    to put removed objects and more objects in the arms' way: the problem gets harder as N grows.
@@ -44,6 +47,15 @@ struct ClutterParams {
   double target_y_min = -0.03, target_y_max = 0.03;
   // Gap between the target's surface and each ring blocker's.
   double ring_gap_min = 0.006, ring_gap_max = 0.014;
+  // Least gap between neighbouring ring blockers: wide enough for an open finger (4 mm slack + 10.9 mm
+  // thick) plus grazing margin, so a ring blocker can be side-grasped from outside between its neighbours
+  // (the 83 mm gripper body still cannot pass between two blockers to reach the target).
+  double ring_neighbour_gap = 0.018;
+  // Each corridor ring blocker's outward side grasp (approach towards the target) is kept free: its hand
+  // path this far back, and its fingers grown by ring_finger_margin, touch no other object, so the corridor
+  // ring blockers can be picked one after another from outside.
+  double ring_grasp_path = 0.10;
+  double ring_finger_margin = 0.002;
   // Yaw (world) of the kept-free approach corridor's approach direction (0: the gripper moves along +x,
   // i.e. comes from the robot); its half width and length beyond the ring.
   double corridor_yaw = 0.0;
@@ -70,9 +82,15 @@ ClutterScene generate_clutter(const ClutterParams& params);
 //  - every side grasp of the target (all heights, directions, rolls) puts the gripper body's footprint on a
 //    ring blocker's, at a height where they meet;
 //  - with the corridor's ring blockers removed, the corridor grasp's gripper body and the hand's
-//    approach path along the corridor touch no object.
+//    approach path along the corridor touch no object;
+//  - every corridor ring blocker has a side grasp (ring_grasp) whose hand path and open fingers touch no
+//    other object in the initial scene.
 // Returns "" when they hold, else what fails.
 std::string check_clutter_construction(const ClutterScene& scene, const GripperGeometry& gripper = {});
+
+// The side grasp of a ring blocker from outside: the one whose approach points most directly at the target
+// (nullptr when the blocker has no side grasp).
+const Grasp* ring_grasp(const std::vector<Grasp>& grasps, const MovableObject& blocker, const MovableObject& target);
 
 // The gripper body (hand box, flange to fingers' base) as an upright solid for a side grasp of an object
 // standing at world_T_object, extended backwards along the approach by `extra_back` (the hand's path).
