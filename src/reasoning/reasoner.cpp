@@ -48,43 +48,38 @@ void Reasoner::use_world(const WorldView& w) {
   any_applied_ = true;
 }
 
-const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
-  const QueryKey key{0, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
-  auto it = cache_.picks.find(key);
-  if (it != cache_.picks.end()) {
+template <class Answer, class Compute>
+const Answer& Reasoner::cached(std::map<QueryKey, Answer>& answers, const QueryKey& key, long& queries,
+                               const WorldView& w0, Arm arm, int object, const Pose& at, Compute compute) {
+  auto it = answers.find(key);
+  if (it != answers.end()) {
     ++cache_.hits;
     return it->second;
   }
   ++cache_.misses;
   Stopwatch sw(stats_.seconds);
-  ++stats_.pick_queries;
+  ++queries;
   WorldView w = w0;
   w.poses[object] = at;
   w.present[object] = true;
   w.arm[geometry::arm_index(arm)] = home_config(arm);
   use_world(w);
-  PickMotion m = pick_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_, seed_ ^ key.seed());
-  return cache_.picks.emplace(key, std::move(m)).first->second;
+  return answers.emplace(key, compute()).first->second;
+}
+
+const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
+  const QueryKey key{0, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
+  return cached(cache_.picks, key, stats_.pick_queries, w0, arm, object, at, [&] {
+    return pick_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_, seed_ ^ key.seed());
+  });
 }
 
 const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
   const QueryKey key{1, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
-  auto it = cache_.places.find(key);
-  if (it != cache_.places.end()) {
-    ++cache_.hits;
-    return it->second;
-  }
-  ++cache_.misses;
-  Stopwatch sw(stats_.seconds);
-  ++stats_.place_queries;
-  WorldView w = w0;
-  w.poses[object] = at;
-  w.present[object] = true;
-  w.arm[geometry::arm_index(arm)] = home_config(arm);
-  use_world(w);
-  PlaceMotion m = place_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
-                               home_config(arm), seed_ ^ key.seed());
-  return cache_.places.emplace(key, std::move(m)).first->second;
+  return cached(cache_.places, key, stats_.place_queries, w0, arm, object, at, [&] {
+    return place_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
+                        home_config(arm), seed_ ^ key.seed());
+  });
 }
 
 ReachAnswer Reasoner::reach(const WorldView& w, Arm arm, int object, const Pose& at,

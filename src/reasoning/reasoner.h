@@ -80,6 +80,11 @@ class Reasoner {
 
  private:
   void use_world(const WorldView& w);
+  // The answer cached under `key`, or on a miss `compute()` in the query's world (w0 with the object at
+  // `at` and the arm at home), stored.
+  template <class Answer, class Compute>
+  const Answer& cached(std::map<QueryKey, Answer>& answers, const QueryKey& key, long& queries, const WorldView& w0,
+                       Arm arm, int object, const Pose& at, Compute compute);
 
   const scene::Problem& problem_;
   MotionParams params_;

@@ -96,16 +96,6 @@ PlanStep labelled(PlanStep s, const std::string& action, int index, const std::s
   return s;
 }
 
-PlanStep gripper_step(PlanArm arm, GripperCommand cmd, std::optional<double> opening, double duration) {
-  PlanStep s;
-  s.kind = StepKind::Gripper;
-  s.arm = arm;
-  s.command = cmd;
-  s.opening = opening;
-  s.duration = duration;
-  return s;
-}
-
 }  // namespace
 
 PickPlaceScene make_pick_place_scene(uint64_t seed) {

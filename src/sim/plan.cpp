@@ -11,6 +11,16 @@ const char* plan_arm_name(PlanArm arm) {
   return "?";
 }
 
+PlanStep gripper_step(PlanArm arm, GripperCommand cmd, std::optional<double> opening, double duration) {
+  PlanStep s;
+  s.kind = StepKind::Gripper;
+  s.arm = arm;
+  s.command = cmd;
+  s.opening = opening;
+  s.duration = duration;
+  return s;
+}
+
 double HybridPlan::duration() const {
   double total = 0.0;
   for (const PlanStep& s : steps) total += s.end_time();

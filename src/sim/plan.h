@@ -63,4 +63,7 @@ struct HybridPlan {
   double duration() const;  // sum of the steps' durations
 };
 
+// A gripper step: open to `opening` (m per finger; nullopt: fully) or close, taking `duration` seconds.
+PlanStep gripper_step(PlanArm arm, GripperCommand cmd, std::optional<double> opening, double duration);
+
 }  // namespace htamp::sim

@@ -39,12 +39,7 @@ sim::PlanStep trajectory(int arm, const std::vector<ArmConfig>& path, double spe
 
 sim::PlanStep gripper(int arm, sim::GripperCommand cmd, std::optional<double> opening, double duration,
                       const std::string& label, const std::string& object) {
-  sim::PlanStep s;
-  s.kind = sim::StepKind::Gripper;
-  s.arm = plan_arm(arm);
-  s.command = cmd;
-  s.opening = opening;
-  s.duration = duration;
+  sim::PlanStep s = sim::gripper_step(plan_arm(arm), cmd, opening, duration);
   s.action = label;
   s.object = object;
   return s;
