@@ -25,27 +25,17 @@ bool deletes_added_goal(const Task& task, const std::vector<FactId>& goal, const
   for (FactId g : goal)
     if (t.test(g) && !s.test(g)) added.push_back(g);
   if (added.empty()) return false;
-  auto deletes = [&](const std::vector<FactId>& del) {
-    for (FactId g : added) {
-      // A complement goal "not-f" is deleted by adding f.
-      const Fact& fact = task.facts[g];
-      if (!fact.is_complement && std::binary_search(del.begin(), del.end(), g)) return true;
-    }
-    return false;
-  };
-  auto adds_primary_of_complement = [&](const std::vector<FactId>& add) {
-    for (FactId g : added) {
-      const Fact& fact = task.facts[g];
-      if (fact.is_complement && std::binary_search(add.begin(), add.end(), fact.complement)) return true;
-    }
+  auto falsifies = [&](const std::vector<FactId>& add, const std::vector<FactId>& del) {
+    for (FactId g : added)
+      if (effect_falsifies(task, add, del, g)) return true;
     return false;
   };
   for (const auto& layer : plan.layers)
     for (ActionId a : layer) {
       const GroundAction& action = task.actions[a];
-      if (deletes(action.del) || adds_primary_of_complement(action.add)) return true;
+      if (falsifies(action.add, action.del)) return true;
       for (const ConditionalEffect& c : action.conditional)
-        if (deletes(c.del) || adds_primary_of_complement(c.add)) return true;
+        if (falsifies(c.add, c.del)) return true;
     }
   return false;
 }

@@ -6,16 +6,11 @@ namespace htamp::task {
 
 namespace {
 
-// The facts an achiever certainly makes false: its deletes and the complements of its adds.
+// True if the achiever certainly makes g false (its action's unconditional effect, or its own effect).
 bool certainly_deletes(const Task& task, const RelaxedOperator& op, FactId g) {
   const GroundAction& a = task.actions[op.action];
-  auto in = [](const std::vector<FactId>& v, FactId f) { return std::find(v.begin(), v.end(), f) != v.end(); };
-  auto deletes = [&](const std::vector<FactId>& add, const std::vector<FactId>& del) {
-    if (task.facts[g].is_complement) return in(add, task.facts[g].complement);
-    return in(del, g);
-  };
-  if (deletes(a.add, a.del)) return true;
-  return op.effect >= 0 && deletes(a.conditional[op.effect].add, a.conditional[op.effect].del);
+  if (effect_falsifies(task, a.add, a.del, g)) return true;
+  return op.effect >= 0 && effect_falsifies(task, a.conditional[op.effect].add, a.conditional[op.effect].del, g);
 }
 
 }  // namespace

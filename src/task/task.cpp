@@ -1,5 +1,7 @@
 #include "task/task.h"
 
+#include <algorithm>
+
 namespace htamp::task {
 
 std::string Task::fact_name(FactId f) const {
@@ -29,6 +31,12 @@ std::optional<FactId> Task::find_fact(const std::string& predicate, const std::v
     if (same) return f;
   }
   return std::nullopt;
+}
+
+bool effect_falsifies(const Task& task, const std::vector<FactId>& add, const std::vector<FactId>& del, FactId f) {
+  const Fact& fact = task.facts[f];
+  if (fact.is_complement) return std::binary_search(add.begin(), add.end(), fact.complement);
+  return std::binary_search(del.begin(), del.end(), f);
 }
 
 }  // namespace htamp::task

@@ -36,7 +36,7 @@ struct ConditionalEffect {
 struct GroundAction {
   int schema = -1;        // index into Task::schema_names; -1 for auxiliary actions
   std::vector<int> args;  // object ids of the schema's parameters
-  std::vector<FactId> pre;
+  std::vector<FactId> pre;  // pre, add, del and the conditional effects' lists are sorted
   std::vector<FactId> add;  // unconditional; primary facts only
   std::vector<FactId> del;  // unconditional; primary facts only, never also in add
   std::vector<ConditionalEffect> conditional;
@@ -64,5 +64,9 @@ struct Task {
   // The fact for predicate(args...) given by names, if grounding kept it.
   std::optional<FactId> find_fact(const std::string& predicate, const std::vector<std::string>& args) const;
 };
+
+// True if an effect with these adds and deletes (primary facts, sorted) makes `f` false: it deletes f,
+// or f is the complement "not-g" and it adds g.
+bool effect_falsifies(const Task& task, const std::vector<FactId>& add, const std::vector<FactId>& del, FactId f);
 
 }  // namespace htamp::task
