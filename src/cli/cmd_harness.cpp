@@ -36,14 +36,9 @@ void register_harness_commands(CLI::App& app, CommandContext& ctx) {
     for (const harness::GroupCheck& c : r.checks)
       std::cout << "check " << c.label << ": success " << c.achieved * 100 << " % (required " << c.required * 100
                 << " %) " << (c.met ? "met" : "NOT MET") << "\n";
-    // A repeated (scene, seed) pair that planned differently breaks the determinism promise: a failed check too.
-    bool deterministic = true;
-    for (const harness::GroupSummary& g : harness::summarize(r.runs)) {
-      if (g.deterministic) continue;
-      deterministic = false;
-      std::cout << "check " << g.label << ": the same scene and seed gave different plans: NOT MET\n";
-    }
-    ctx.exit_code = r.requirements_met() && deterministic ? kOk : kNegative;
+    for (const std::string& label : r.nondeterministic)
+      std::cout << "check " << label << ": the same scene and seed gave different plans: NOT MET\n";
+    ctx.exit_code = r.checks_met() ? kOk : kNegative;
   });
 
   struct ReportArgs {

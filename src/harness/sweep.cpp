@@ -1,5 +1,6 @@
 #include "harness/sweep.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -138,6 +139,8 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
       out.checks.push_back(c);
     }
   }
+  for (const GroupSummary& g : summarize(out.runs))
+    if (!g.deterministic) out.nondeterministic.push_back(g.label);
   if (!options.out_dir.empty()) {
     std::ofstream md(fs::path(options.out_dir) / "report.md");
     md << markdown_report(out.runs, "Experiment " + e.name + " (" + e.source + ")");

@@ -28,10 +28,13 @@ struct GroupCheck {
 struct SweepResult {
   std::vector<RunRecord> runs;
   std::vector<GroupCheck> checks;       // groups with a `require`
-  bool requirements_met() const {
+  // Groups where a (scene, seed) pair planned twice gave two different plans.
+  std::vector<std::string> nondeterministic;
+  // The checks a sweep makes (CI): every required success rate reached, every repeated pair the same.
+  bool checks_met() const {
     for (const GroupCheck& c : checks)
       if (!c.met) return false;
-    return true;
+    return nondeterministic.empty();
   }
 };
 
