@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "tamp/stacking_slots.h"
+
 namespace htamp::tamp {
 
 namespace {
@@ -124,6 +126,7 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
         w.poses[r.object] = from;
         w.present[r.object] = !held.has_value();
         std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
+        if (!to && waits_for_bottom(g.symbolic(), ctx_.slots, r.object, r.to_slot)) continue;
         int grasp = -1;
         if (!to) {
           bool placed = false;

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "sim/problem_hash.h"
 #include "tamp/geometric_checker.h"
+#include "tamp/stacking_symbols.h"
 #include "task/checked_heuristic.h"
 #include "task/ff_heuristic.h"
 #include "task/enforced_hill_climbing.h"
@@ -46,21 +47,9 @@ std::vector<std::array<bool, 2>> arm_reach(const scene::Problem& problem, const 
   for (const scene::MovableObject& m : problem.movable) {
     const std::vector<scene::Grasp> grasps = scene::object_grasps(problem, m);
     std::array<bool, 2> r{false, false};
-    for (int a = 0; a < 2 && true; ++a) {
-      const geometry::Arm arm = a == 0 ? geometry::Arm::Left : geometry::Arm::Right;
-      for (int gi : reasoning::candidate_grasps(arm, m.pose, grasps, 8)) {
-        geometry::IkRequest req;
-        req.target = m.pose * grasps[gi].object_T_tcp;
-        req.preferred = reasoning::home_config(arm);
-        req.max_attempts = 6;
-        req.seed = 17 + static_cast<uint64_t>(gi);
-        (void)params;
-        if (ik[a].solve(req).ok()) {
-          r[a] = true;
-          break;
-        }
-      }
-    }
+    for (int a = 0; a < 2; ++a)
+      r[a] = arm_reaches_pose(ik[a], a == 0 ? geometry::Arm::Left : geometry::Arm::Right, m.pose, grasps);
+    (void)params;
     out.push_back(r);
   }
   return out;
@@ -75,6 +64,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   so.domain_file = options.domain_file;
   so.away_slots = options.away_slots;
   const auto tg = Clock::now();
+  so.region_reach = goal_region_reach(problem, robot);
   const std::vector<std::array<bool, 2>> reaches = arm_reach(problem, robot, options.motion);
   const SymbolicTask symbolic = build_symbolic_task(problem, reaches, so);
   result.times.grounding = since(tg);

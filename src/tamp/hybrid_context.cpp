@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "scene/overlap.h"
+#include "tamp/stacking_slots.h"
 
 namespace htamp::tamp {
 
@@ -19,11 +20,26 @@ SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem
         keep_out_.push_back(m->pose.translation().head<2>());
 }
 
+std::optional<Pose> SlotTable::pose(int object, int slot) const {
+  const Slot& s = geometry_.symbolic().objects[object].slots[slot];
+  if (s.kind != Slot::Kind::OnTop || !poses_[object][slot]) return poses_[object][slot];
+  const std::optional<Pose> base = pose(s.support, s.support_slot);
+  if (!base) return std::nullopt;
+  return *base * *poses_[object][slot];
+}
+
+void SlotTable::assign(int object, int slot, const Pose& pose) {
+  const Slot& s = geometry_.symbolic().objects[object].slots[slot];
+  const std::optional<Pose> base = s.kind == Slot::Kind::OnTop ? this->pose(s.support, s.support_slot) : std::nullopt;
+  poses_[object][slot] = base ? base->inverse() * pose : pose;
+}
+
 reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed) const {
   reasoning::PlacementRequest r;
   const Slot& s = geometry_.symbolic().objects[object].slots[slot];
   r.surface_z = problem_.table.top_z;
-  if (s.kind == Slot::Kind::Goal) {
+  if (stacking_region(problem_, geometry_.symbolic(), *this, object, slot, r)) {
+  } else if (s.kind == Slot::Kind::Goal) {
     const scene::Region* region = problem_.find_region(s.region);
     r.center = region->pose.translation().head<2>();
     r.size = region->size;
@@ -43,9 +59,12 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
   r.seed = seed;
   for (int o = 0; o < geometry_.num_objects(); ++o) {
     if (o == object) continue;
-    for (const auto& p : poses_[o])
-      if (p) r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *p)});
+    for (size_t k = 0; k < poses_[o].size(); ++k) {
+      if (!poses_[o][k] || ignores_occupant(geometry_.symbolic(), object, slot, o, static_cast<int>(k))) continue;
+      r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *poses_[o][k])});
+    }
   }
+  constrain_by_regions(problem_, geometry_.symbolic(), *this, object, slot, r);
   return r;
 }
 

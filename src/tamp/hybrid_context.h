@@ -38,8 +38,9 @@ struct SlotParams {
 class SlotTable {
  public:
   SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params);
-  std::optional<Pose> pose(int object, int slot) const { return poses_[object][slot]; }
-  void assign(int object, int slot, const Pose& pose) { poses_[object][slot] = pose; }
+  // An OnTop slot's pose follows its bottom object's slot pose (nullopt while that has none).
+  std::optional<Pose> pose(int object, int slot) const;
+  void assign(int object, int slot, const Pose& pose);
   void forget(int object, int slot) { poses_[object][slot].reset(); }
   // How often the slot has been sampled (each sampling round draws other samples).
   int next_round(int object, int slot) { return rounds_[{object, slot}]++; }

@@ -7,6 +7,7 @@
 
 #include "sim/path_timing.h"
 #include "tamp/geometric_checker.h"
+#include "tamp/stacking_slots.h"
 
 namespace htamp::tamp {
 
@@ -240,7 +241,7 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
     }
     case ActionRef::Kind::MoveHolding: {
       const int grasp = r.held_grasp[a.arm];
-      if (grasp < 0) return out;
+      if (grasp < 0 || !bottom_in_place(g.symbolic(), ctx_.slots, r.world, a.object, a.to_slot)) return out;
       // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled.
       std::optional<std::vector<ArmConfig>> path;
       const reasoning::PlaceMotion* place = nullptr;

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "pddl/parser.h"
 #include "task/grounding.h"
+#include "tamp/stacking_symbols.h"
 
 namespace htamp::tamp {
 
@@ -56,6 +57,7 @@ SymbolicTask build_symbolic_task(const scene::Problem& p, const std::vector<std:
   // The goal: holding literals need no new slot; region literals get a goal slot.
   std::vector<std::string> goal_parts;
   std::vector<std::pair<std::string, std::string>> holds;  // (arm symbol or "", object symbol)
+  std::vector<OnGoal> on_goals;
   for (const scene::Literal& lit : p.goal) {
     if (lit.negated) throw InputError(lit.where, "htamp: negated goal literals are not supported");
     switch (lit.predicate) {
@@ -82,7 +84,8 @@ SymbolicTask build_symbolic_task(const scene::Problem& p, const std::vector<std:
         break;
       }
       case scene::Literal::Predicate::On:
-        throw InputError(lit.where, "htamp: stacking goals (on X Y) are not supported by the clutter domain");
+        on_goals.push_back({lit.args.at(0), lit.args.at(1), lit.where});
+        break;
     }
   }
   for (ObjectSymbols& o : t.objects)
@@ -92,10 +95,11 @@ SymbolicTask build_symbolic_task(const scene::Problem& p, const std::vector<std:
       a.pos = "p-" + o.symbol + "-a" + std::to_string(k);
       o.slots.push_back(a);
     }
+  const std::string stacking_init = add_stacking_symbols(p, t, on_goals, reaches, options, goal_parts);
   for (size_t i = 0; i < t.objects.size(); ++i)
     for (Slot& s : t.objects[i].slots)
       for (int arm = 0; arm < 2; ++arm)
-        if (reaches[i][arm]) s.conf[arm] = "q" + s.pos.substr(1) + "-" + kArmSuffix[arm];
+        if (s.arms ? (*s.arms)[arm] : reaches[i][arm]) s.conf[arm] = "q" + s.pos.substr(1) + "-" + kArmSuffix[arm];
 
   std::ostringstream pr;
   pr << "(define (problem " << identifier(p.name.empty() ? "htamp" : p.name, 0, used) << ")\n  (:domain tabletop-htamp)\n  (:objects";
@@ -108,7 +112,13 @@ SymbolicTask build_symbolic_task(const scene::Problem& p, const std::vector<std:
     for (const Slot& s : o.slots)
       for (int arm = 0; arm < 2; ++arm)
         if (!s.conf[arm].empty()) pr << " " << s.conf[arm];
-  pr << " - conf)\n  (:init (at larm home-l) (at rarm home-r) (handempty larm) (handempty rarm)\n"
+  pr << " - conf";
+  if (!t.zones.empty()) {
+    pr << "\n   ";
+    for (const std::string& z : t.zones) pr << " " << z;
+    pr << " - zone";
+  }
+  pr << ")\n  (:init (at larm home-l) (at rarm home-r) (handempty larm) (handempty rarm)\n"
      << "         (home larm home-l) (home rarm home-r)\n";
   for (const ObjectSymbols& o : t.objects) {
     pr << "        (on-surface " << o.symbol << " " << o.slots[0].pos << ")";
@@ -119,6 +129,7 @@ SymbolicTask build_symbolic_task(const scene::Problem& p, const std::vector<std:
              << s.conf[arm] << " " << o.symbol << " " << s.pos << ")";
     pr << "\n";
   }
+  pr << stacking_init;
   pr << "  )\n  (:goal (and";
   for (const std::string& g : goal_parts) pr << " " << g;
   for (const auto& [arm, sym] : holds) {

@@ -7,7 +7,10 @@
 #pragma once
 
 #include <array>
+#include <map>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pddl/ast.h"
@@ -17,11 +20,16 @@
 namespace htamp::tamp {
 
 struct Slot {
-  enum class Kind { Initial, Goal, Away };
+  enum class Kind { Initial, Goal, Away, OnTop, Handover };
   Kind kind = Kind::Initial;
   std::string region;                  // Goal: the goal region's name
   std::string pos;                     // position symbol
   std::array<std::string, 2> conf;     // configuration symbol per arm ("" if that arm does not reach it)
+  // Stacking (tamp/stacking_symbols.h): on top of object `support` while it stands at its `support_slot`
+  // (OnTop slots, and the initial slot of an object that starts on another one).
+  int support = -1, support_slot = -1;
+  int zone = -1;                       // Handover slots (and initial ones inside a zone): SymbolicTask::zones
+  std::optional<std::array<bool, 2>> arms;  // arms with a configuration symbol; default: the object's reach
 };
 
 struct ObjectSymbols {
@@ -32,6 +40,7 @@ struct ObjectSymbols {
 
 struct SymbolicTask {
   std::vector<ObjectSymbols> objects;  // Problem::movable order
+  std::vector<std::string> zones;      // shared areas (Problem::reach.both names) holding one object at a time
   std::string problem_text;            // the generated PDDL problem
   pddl::Domain domain;
   pddl::Problem problem;
@@ -42,12 +51,14 @@ struct SymbolicTask {
 struct SymbolicOptions {
   std::string domain_file;  // default: <source>/domains/tabletop/htamp-domain.pddl
   int away_slots = 2;
+  // Hand-over scenes: arms reaching each (object, goal region); see tamp/stacking_symbols.h.
+  std::map<std::pair<int, std::string>, std::array<bool, 2>> region_reach;
 };
 
 std::string default_domain_file();
 
 // reaches[i][arm]: does the arm reach movable object i at all (kinematics only); decides its symbols.
-// Throws InputError for a goal the domain cannot express (stacking, negated literals).
+// Throws InputError for a goal the domain cannot express (negated literals, stacking the rules forbid).
 SymbolicTask build_symbolic_task(const scene::Problem& problem, const std::vector<std::array<bool, 2>>& reaches,
                                  const SymbolicOptions& options);
 

@@ -50,7 +50,7 @@ TaskGeometry::TaskGeometry(const SymbolicTask& symbolic) : sym_(symbolic) {
     } else if (schema == "retreat") {
       r.kind = ActionRef::Kind::Retreat;
       r.arm = arm_of(args[0]);
-    } else if (schema == "pickup") {
+    } else if (schema == "pickup" || schema == "unstack") {  // unstack: pickup's parameters first
       r.kind = ActionRef::Kind::Pickup;
       r.arm = arm_of(args[0]);
       r.object = objects.at(name(args[1]));
@@ -61,7 +61,7 @@ TaskGeometry::TaskGeometry(const SymbolicTask& symbolic) : sym_(symbolic) {
       r.object = objects.at(name(args[1]));
       r.from_slot = positions.at(name(args[4])).second;
       r.to_slot = positions.at(name(args[5])).second;
-    } else if (schema == "putdown") {
+    } else if (schema == "putdown" || schema == "stack") {  // stack: putdown's parameters first
       r.kind = ActionRef::Kind::PutDown;
       r.arm = arm_of(args[0]);
       r.object = objects.at(name(args[1]));

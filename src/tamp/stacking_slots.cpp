@@ -1,0 +1,129 @@
+#include "tamp/stacking_slots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "scene/overlap.h"
+#include "tamp/hybrid_context.h"
+
+namespace htamp::tamp {
+
+namespace {
+
+// The top face of a movable object: a box's footprint, a cylinder's inscribed square.
+Eigen::Vector2d top_face(const scene::MovableObject& m) {
+  if (m.shape == scene::ShapeKind::Cylinder) return Eigen::Vector2d::Constant(std::sqrt(2.0) * m.radius());
+  return m.size.head<2>();
+}
+
+double half_diagonal(const Eigen::Vector2d& size) { return 0.5 * size.norm(); }
+
+}  // namespace
+
+bool stacking_region(const scene::Problem& p, const SymbolicTask& sym, const SlotTable& slots, int object, int slot,
+                     reasoning::PlacementRequest& r) {
+  const Slot& s = sym.objects[object].slots[slot];
+  if (s.kind == Slot::Kind::Handover) {
+    const scene::Region& area = p.reach.both[s.zone];
+    r.center = area.pose.translation().head<2>();
+    r.size = area.size;
+    r.surface_z = p.table.top_z;
+    return true;
+  }
+  if (s.kind != Slot::Kind::OnTop) return false;
+  const std::optional<Pose> base = slots.pose(s.support, s.support_slot);
+  const scene::MovableObject& bottom = p.movable[s.support];
+  r.center = base ? Eigen::Vector2d(base->translation().head<2>()) : Eigen::Vector2d::Zero();
+  r.size = top_face(bottom);
+  r.surface_z = base ? base->translation().z() + 0.5 * bottom.height() : 0.0;
+  return true;
+}
+
+bool ignores_occupant(const SymbolicTask& sym, int object, int slot, int other, int other_slot) {
+  const Slot& s = sym.objects[object].slots[slot];
+  const Slot& o = sym.objects[other].slots[other_slot];
+  if (o.kind == Slot::Kind::OnTop) return true;  // above its bottom, whose slots count
+  if (s.kind == Slot::Kind::OnTop && other == s.support) return true;
+  return s.zone >= 0 && s.zone == o.zone;
+}
+
+void constrain_by_regions(const scene::Problem& p, const SymbolicTask& sym, const SlotTable& slots, int object,
+                          int slot, reasoning::PlacementRequest& r) {
+  const Slot& s = sym.objects[object].slots[slot];
+  // A top face or a one-object zone leaves the centre a few millimetres of play: many cheap samples.
+  constexpr int kTightSamples = 10;
+  if (s.kind == Slot::Kind::OnTop) {
+    r.gap = 0;  // the bottom's neighbours keep their distance from the bottom
+    r.samples = slots.pose(s.support, s.support_slot) ? r.samples * kTightSamples : 0;
+    return;
+  }
+  if (s.kind == Slot::Kind::Handover) {
+    r.samples *= kTightSamples;
+    return;
+  }
+  if (s.kind == Slot::Kind::Goal) {
+    const scene::Region* region = p.find_region(s.region);
+    if (!region || region->capacity <= 0) return;
+    // Packed: the region's long side is cut into `capacity` cells, one object each; the slot goes into
+    // the first cell where no other object has a slot standing directly (so the capacity holds and the
+    // first objects leave room for the others).
+    r.gap = std::min(r.gap, kPackedGap);
+    const int axis = region->size.x() >= region->size.y() ? 0 : 1;
+    const int cells = region->capacity;
+    Eigen::Vector2d cell = region->size;
+    cell[axis] /= cells;
+    std::vector<bool> used(cells, false);
+    for (size_t o = 0; o < sym.objects.size(); ++o) {
+      if (static_cast<int>(o) == object) continue;
+      for (size_t k = 0; k < sym.objects[o].slots.size(); ++k) {
+        const std::optional<Pose> at = slots.pose(static_cast<int>(o), static_cast<int>(k));
+        if (!at || sym.objects[o].slots[k].kind == Slot::Kind::OnTop) continue;
+        if (!scene::point_inside(at->translation().head<2>(), region->pose, region->size, 1e-9)) continue;
+        const double local = (region->pose.inverse() * at->translation())[axis] + 0.5 * region->size[axis];
+        used[std::clamp(static_cast<int>(local / cell[axis]), 0, cells - 1)] = true;
+      }
+    }
+    const int samples = r.samples * kTightSamples;
+    r.samples = 0;
+    for (int c = 0; c < cells; ++c) {
+      if (used[c]) continue;
+      Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+      offset[axis] = (c + 0.5) * cell[axis] - 0.5 * region->size[axis];
+      r.center = (region->pose * offset).head<2>();
+      r.size = cell;
+      r.samples = samples;
+      break;
+    }
+    return;
+  }
+  if (s.kind != Slot::Kind::Away || sym.zones.empty()) return;
+  // Hand-over scenes: away slots stay out of the zones and the goal regions (and their approaches).
+  for (size_t z = 0; z < sym.zones.size() && z < p.reach.both.size(); ++z)
+    r.keep_out.emplace_back(p.reach.both[z].pose.translation().head<2>(), half_diagonal(p.reach.both[z].size) + 0.05);
+  for (const ObjectSymbols& o : sym.objects)
+    for (const Slot& g : o.slots)
+      if (g.kind == Slot::Kind::Goal)
+        if (const scene::Region* region = p.find_region(g.region))
+          r.keep_out.emplace_back(region->pose.translation().head<2>(), half_diagonal(region->size) + 0.04);
+}
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+bool waits_for_bottom(const SymbolicTask& sym, const SlotTable& slots, int object, int slot) {
+  const Slot& s = sym.objects[object].slots[slot];
+  return s.kind == Slot::Kind::OnTop && !slots.pose(s.support, s.support_slot);
+}
+
+bool bottom_in_place(const SymbolicTask& sym, const SlotTable& slots, const reasoning::WorldView& world, int object,
+                     int slot) {
+  const Slot& s = sym.objects[object].slots[slot];
+  if (s.kind != Slot::Kind::OnTop) return true;
+  const std::optional<Pose> base = slots.pose(s.support, s.support_slot);
+  return base && world.present[s.support] &&
+         (world.poses[s.support].translation() - base->translation()).norm() < 1e-6;
+}
+
+}  // namespace htamp::tamp

@@ -1,0 +1,43 @@
+// The geometry of the stacking and hand-over slots (tamp/stacking_symbols.h) for the slot table: an OnTop
+// slot is sampled on the bottom object's top face at the bottom's slot pose (and follows it: the table
+// keeps it relative to the bottom), a Handover slot inside its zone (slots of other objects in the same
+// zone may overlap it: the zone lets one object in at a time), goal slots in regions with a capacity are
+// packed (SlotParams::packed_gap) and refused beyond the capacity, and in hand-over scenes away slots keep
+// out of the zones and the goal regions.
+#pragma once
+
+#include "reasoning/spatial.h"
+#include "reasoning/world_view.h"
+#include "scene/problem.h"
+#include "tamp/symbolic_task.h"
+
+namespace htamp::tamp {
+
+class SlotTable;
+
+constexpr double kPackedGap = 0.004;  // m between slots in a region with a capacity (tray surface)
+
+// Fills the request's region for OnTop and Handover slots (true), else leaves it (false).
+bool stacking_region(const scene::Problem& problem, const SymbolicTask& symbolic, const SlotTable& slots, int object,
+                     int slot, reasoning::PlacementRequest& request);
+
+// Is other object's slot no obstacle to this slot's placement (it stands on top of something, it is this
+// slot's bottom, or both are in the same zone)?
+bool ignores_occupant(const SymbolicTask& symbolic, int object, int slot, int other, int other_slot);
+
+// Capacity, packing, sample counts and hand-over keep-outs (see above); call last (occupants filled). An
+// OnTop slot whose bottom has no pose at its slot yet gets no samples.
+void constrain_by_regions(const scene::Problem& problem, const SymbolicTask& symbolic, const SlotTable& slots,
+                          int object, int slot, reasoning::PlacementRequest& request);
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+// An OnTop slot whose bottom has no pose at its slot yet: nothing to check until the bottom's place is known.
+bool waits_for_bottom(const SymbolicTask& symbolic, const SlotTable& slots, int object, int slot);
+// May the object be carried to the slot in this world (an OnTop slot needs its bottom standing at its slot)?
+bool bottom_in_place(const SymbolicTask& symbolic, const SlotTable& slots, const reasoning::WorldView& world,
+                     int object, int slot);
+
+}  // namespace htamp::tamp
