@@ -92,6 +92,7 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
         WorldView w = world;
         w.poses[r.object] = *at;
         w.present[r.object] = true;
+        clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
         const reasoning::ReachAnswer ans =
             ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
         if (ans.ok) continue;
@@ -125,6 +126,8 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
         WorldView w = world;
         w.poses[r.object] = from;
         w.present[r.object] = !held.has_value();
+        clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
+        if (!held) clear_known_blockers(g, s, r.object, r.from_slot, r.arm, w);
         std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
         if (!to && waits_for_bottom(g.symbolic(), ctx_.slots, r.object, r.to_slot)) continue;
         int grasp = -1;

@@ -127,3 +127,30 @@ bool bottom_in_place(const SymbolicTask& sym, const SlotTable& slots, const reas
 }
 
 }  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+void clear_zone(const scene::Problem& p, const SymbolicTask& sym, int object, int slot, reasoning::WorldView& world) {
+  const int zone = sym.objects[object].slots[slot].zone;
+  if (zone < 0) return;
+  const scene::Region& area = p.reach.both[zone];
+  for (size_t o = 0; o < world.poses.size(); ++o)
+    if (static_cast<int>(o) != object && scene::point_inside(world.poses[o].translation().head<2>(), area.pose, area.size, 1e-9))
+      world.present[o] = false;
+}
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+void clear_known_blockers(const TaskGeometry& g, const task::State& s, int object, int slot, int arm,
+                          reasoning::WorldView& world) {
+  const SymbolicTask& sym = g.symbolic();
+  bool stacking = !sym.zones.empty();
+  for (const ObjectSymbols& o : sym.objects)
+    for (const Slot& k : o.slots) stacking = stacking || k.support >= 0;
+  if (!stacking || sym.objects[object].slots[slot].conf[arm].empty()) return;
+  for (int b : g.known_critical(s, object, slot, arm)) world.present[b] = false;
+}
+
+}  // namespace htamp::tamp

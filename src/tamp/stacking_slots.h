@@ -10,6 +10,7 @@
 #include "reasoning/world_view.h"
 #include "scene/problem.h"
 #include "tamp/symbolic_task.h"
+#include "tamp/task_geometry.h"
 
 namespace htamp::tamp {
 
@@ -39,5 +40,26 @@ bool waits_for_bottom(const SymbolicTask& symbolic, const SlotTable& slots, int 
 // May the object be carried to the slot in this world (an OnTop slot needs its bottom standing at its slot)?
 bool bottom_in_place(const SymbolicTask& symbolic, const SlotTable& slots, const reasoning::WorldView& world,
                      int object, int slot);
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+// The relaxed world of a Move or MoveHolding into a zone slot: the zone's other occupants (objects standing
+// in its area, where the state or the relaxed plan put them) are taken out: the zone admits the object only
+// after they left.
+void clear_zone(const scene::Problem& problem, const SymbolicTask& symbolic, int object, int slot,
+                reasoning::WorldView& world);
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+// Stacking / hand-over tasks: the relaxed world of a MoveHolding of an object not yet held leaves out the
+// objects the state knows critical for its pick configuration (the relaxed plan moved them away to make the
+// Move applicable, though it may have put them down in place). Other tasks: unchanged (their plans stay as
+// they are).
+void clear_known_blockers(const TaskGeometry& geometry, const task::State& s, int object, int slot, int arm,
+                          reasoning::WorldView& world);
 
 }  // namespace htamp::tamp
