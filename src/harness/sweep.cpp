@@ -45,6 +45,9 @@ void run_one(const Experiment& e, const ProblemGroup& g, const scene::Problem& p
   r.t_task = result.times.task;
   r.t_reasoning = result.times.reasoning;
   r.t_motion = result.times.motion;
+  r.t_reachability = result.times.reachability;
+  r.t_spatial = result.times.spatial;
+  r.t_manipulation = result.times.manipulation;
   r.message = result.message;
   if (result.status != tamp::HtampResult::Status::Solved) return;
   r.plan_length = static_cast<int>(result.plan.size());

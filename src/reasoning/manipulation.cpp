@@ -53,7 +53,7 @@ PlaceMotion place_motion(const geometry::IkSolver& ik, scene::CollisionScene& sc
       r.start = descend.path.back();
       r.from = place_tcp;
       r.to = world_T_place * grasp.object_T_pregrasp();
-      r.opening = approach_opening(grasp, params);
+      r.opening = release_opening(grasp, params);
       r.with_held = false;
       r.ignore = object.name;
       r.seed = seed + 400;

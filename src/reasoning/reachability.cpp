@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/yumi_constants.h"
 #include "reasoning/tcp_line.h"
 
 namespace htamp::reasoning {
@@ -71,6 +72,10 @@ double approach_opening(const scene::Grasp& grasp, const MotionParams& params) {
   return std::min(grasp.opening, 0.5 * grasp.width + params.finger_slack);
 }
 
+double release_opening(const scene::Grasp& grasp, const MotionParams& params) {
+  return std::min(geometry::yumi::kFingerStroke, std::max(approach_opening(grasp, params), 0.5 * grasp.width + params.release_slack));
+}
+
 PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
                        const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
                        uint64_t seed) {
@@ -98,10 +103,11 @@ PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scen
   return best;
 }
 
+Eigen::Vector2d shoulder_xy(Arm arm) { return Eigen::Vector2d(0.12, arm == Arm::Left ? 0.125 : -0.125); }
+
 std::vector<int> candidate_grasps(Arm arm, const Pose& world_T_object, const std::vector<scene::Grasp>& grasps,
                                   int max_grasps) {
-  // The shoulder (joint 2) of each arm, world frame, roughly (body frame + 0.1 m in z).
-  const Eigen::Vector2d shoulder(0.12, arm == Arm::Left ? 0.125 : -0.125);
+  const Eigen::Vector2d shoulder = shoulder_xy(arm);
   const Eigen::Vector2d to_object = (world_T_object.translation().head<2>() - shoulder).normalized();
   std::vector<std::pair<double, int>> scored;
   for (size_t i = 0; i < grasps.size(); ++i) {

@@ -26,12 +26,18 @@ struct MotionParams {
   // Objects farther than this (m, in x-y) from the object a pick or place query is about do not enter
   // its cache key: moving them does not invalidate the answer.
   double locality_radius = 0.35;
-  double finger_slack = 0.002;  // m per finger beyond half the object's width while approaching / releasing
+  double finger_slack = 0.002;  // m per finger beyond half the object's width while approaching
+  // m per finger beyond half the object's width when letting go: a friction grasp holds the object a few
+  // millimetres off the hand's centre, and a finger still touching it drags it along the retreat.
+  double release_slack = 0.006;
 };
 
 // The per-finger opening the hand approaches (and leaves) an object with: half its width plus the slack,
 // at most the grasp's own opening.
 double approach_opening(const scene::Grasp& grasp, const MotionParams& params);
+// The per-finger opening a placed object is released with (and the hand retreats with): half its width
+// plus release_slack, at most the finger stroke.
+double release_opening(const scene::Grasp& grasp, const MotionParams& params);
 
 // The geometric details of picking one object with one grasp.
 struct PickMotion {
@@ -48,6 +54,9 @@ struct PickMotion {
 // The scene's objects and the arm are left as they were.
 PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
                        const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params, uint64_t seed);
+
+// The shoulder (joint 2) of each arm in world x-y, roughly (body frame + 0.1 m in z).
+Eigen::Vector2d shoulder_xy(Arm arm);
 
 // The grasps worth trying for `arm` on an object at world_T_object, most natural first: those whose
 // approach points away from the arm's shoulder (the hand comes from the robot's side), at most max_grasps.

@@ -50,14 +50,15 @@ void Reasoner::use_world(const WorldView& w) {
 
 template <class Answer, class Compute>
 const Answer& Reasoner::cached(std::map<QueryKey, Answer>& answers, const QueryKey& key, long& queries,
-                               const WorldView& w0, Arm arm, int object, const Pose& at, Compute compute) {
+                               double& seconds, const WorldView& w0, Arm arm, int object, const Pose& at,
+                               Compute compute) {
   auto it = answers.find(key);
   if (it != answers.end()) {
     ++cache_.hits;
     return it->second;
   }
   ++cache_.misses;
-  Stopwatch sw(stats_.seconds);
+  Stopwatch sw(stats_.seconds), part(seconds);
   ++queries;
   WorldView w = w0;
   w.poses[object] = at;
@@ -69,14 +70,14 @@ const Answer& Reasoner::cached(std::map<QueryKey, Answer>& answers, const QueryK
 
 const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
   const QueryKey key{0, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
-  return cached(cache_.picks, key, stats_.pick_queries, w0, arm, object, at, [&] {
+  return cached(cache_.picks, key, stats_.pick_queries, stats_.reachability_seconds, w0, arm, object, at, [&] {
     return pick_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_, seed_ ^ key.seed());
   });
 }
 
 const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
   const QueryKey key{1, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
-  return cached(cache_.places, key, stats_.place_queries, w0, arm, object, at, [&] {
+  return cached(cache_.places, key, stats_.place_queries, stats_.manipulation_seconds, w0, arm, object, at, [&] {
     return place_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
                         home_config(arm), seed_ ^ key.seed());
   });
@@ -198,7 +199,7 @@ TransferChoice Reasoner::transfer(const WorldView& w, Arm arm, int object, const
 }
 
 PlacementResult Reasoner::placement(int object, const Pose& current, PlacementRequest request) {
-  Stopwatch sw(stats_.seconds);
+  Stopwatch sw(stats_.seconds), part(stats_.spatial_seconds);
   ++stats_.placements;
   request.seed ^= seed_ * 0x94D049BB133111EBull;
   return sample_placement(problem_.movable[object], current, request);

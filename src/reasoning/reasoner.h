@@ -29,7 +29,8 @@ struct ReachAnswer {
 
 struct ReasonerStats {
   long pick_queries = 0, place_queries = 0, placements = 0;
-  double seconds = 0;
+  double seconds = 0;  // all reasoning: the sum of the three below (clock, s)
+  double reachability_seconds = 0, spatial_seconds = 0, manipulation_seconds = 0;  // picks / placements / places
 };
 
 // Collision-world options with movable objects shrunk by `object_shrink` (MotionParams::object_shrink).
@@ -83,8 +84,8 @@ class Reasoner {
   // The answer cached under `key`, or on a miss `compute()` in the query's world (w0 with the object at
   // `at` and the arm at home), stored.
   template <class Answer, class Compute>
-  const Answer& cached(std::map<QueryKey, Answer>& answers, const QueryKey& key, long& queries, const WorldView& w0,
-                       Arm arm, int object, const Pose& at, Compute compute);
+  const Answer& cached(std::map<QueryKey, Answer>& answers, const QueryKey& key, long& queries, double& seconds,
+                       const WorldView& w0, Arm arm, int object, const Pose& at, Compute compute);
 
   const scene::Problem& problem_;
   MotionParams params_;

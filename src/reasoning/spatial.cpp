@@ -1,5 +1,7 @@
 #include "reasoning/spatial.h"
 
+#include <cmath>
+
 #include "scene/random.h"
 
 namespace htamp::reasoning {
@@ -15,6 +17,12 @@ PlacementResult sample_placement(const scene::MovableObject& object, const scene
     p.translation() = Eigen::Vector3d(rng.uniform(r.center.x() - 0.5 * r.size.x(), r.center.x() + 0.5 * r.size.x()),
                                       rng.uniform(r.center.y() - 0.5 * r.size.y(), r.center.y() + 0.5 * r.size.y()),
                                       r.surface_z + 0.5 * object.height());
+    if (r.yaw_pivot) {
+      const Eigen::Vector2d from = current.translation().head<2>() - *r.yaw_pivot;
+      const Eigen::Vector2d to = p.translation().head<2>() - *r.yaw_pivot;
+      const double turn = std::atan2(to.y(), to.x()) - std::atan2(from.y(), from.x());
+      p.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * current.linear();
+    }
     const scene::UprightSolid s = scene::solid_at(object, p);
     if (!scene::footprint_inside(s, rect, r.size, 0.0)) continue;
     bool kept_out = false;

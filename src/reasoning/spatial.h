@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -27,6 +28,10 @@ struct PlacementRequest {
   std::vector<std::pair<Eigen::Vector2d, double>> keep_out;  // discs (centre, radius) the centre avoids
   int samples = 20;                                   // the paper's 20 sample poses
   uint64_t seed = 0;
+  // When set, the object's yaw turns with its bearing from this point (an arm's shoulder): a grasp held
+  // at the object keeps its direction relative to the arm wherever the object goes, so the hand comes
+  // at every sample as naturally as it came at the pick.
+  std::optional<Eigen::Vector2d> yaw_pivot;
 };
 
 struct PlacementResult {
@@ -35,7 +40,7 @@ struct PlacementResult {
   std::set<std::string> colliders;  // occupants the rejected samples overlapped (when !ok)
 };
 
-// `current` is where the object stands now (its yaw is kept).
+// `current` is where the object stands now (its yaw is kept, or turned by yaw_pivot).
 PlacementResult sample_placement(const scene::MovableObject& object, const scene::Pose& current,
                                  const PlacementRequest& request);
 

@@ -124,6 +124,9 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.cache_hits += reasoner.cache().hits;
     result.cache_misses += reasoner.cache().misses;
     result.times.reasoning += reasoner.stats().seconds;
+    result.times.reachability += reasoner.stats().reachability_seconds;
+    result.times.spatial += reasoner.stats().spatial_seconds;
+    result.times.manipulation += reasoner.stats().manipulation_seconds;
     result.times.motion += validator.stats().rrt_seconds;
 
     if (pr.result.status == task::SearchStatus::Timeout) {

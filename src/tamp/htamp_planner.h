@@ -32,6 +32,9 @@ struct HtampOptions {
 
 struct HtampTimes {
   double grounding = 0, task = 0, reasoning = 0, motion = 0, total = 0;
+  // The parts of `reasoning` (clock-measured in the reasoner): reachability (pick queries), spatial
+  // (placement sampling), manipulation (place queries).
+  double reachability = 0, spatial = 0, manipulation = 0;
 };
 
 struct HtampResult {

@@ -49,7 +49,7 @@ sim::PlanStep gripper(int arm, sim::GripperCommand cmd, std::optional<double> op
 
 LazyMotionValidator::LazyMotionValidator(HtampContext& context, const geometry::RobotModel& robot,
                                          const task::State& initial, const MotionSettings& settings)
-    : ctx_(context), settings_(settings), scene_(scene::make_collision_scene(robot, context.problem, reasoning::shrunk(context.reasoner.params().object_shrink))) {
+    : ctx_(context), settings_(settings), scene_(scene::make_collision_scene(robot, context.problem, reasoning::shrunk(settings.object_shrink))) {
   Realized r;
   r.world = reasoning::initial_world(context.problem);
   ctx_.realized[ctx_.geometry.key(initial)] = r;
@@ -199,8 +199,9 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
       }
       const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, grasp);
       const scene::Grasp& gr = rs.grasps(a.object)[grasp];
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::approach_opening(gr, rs.params()), 0.4, label, ""));
+      // The motion was planned with the fingers as at home: they open for the approach at the pre-grasp.
       out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::approach_opening(gr, rs.params()), 0.4, label, ""));
       out.next.world.arm[a.arm] = pm.pregrasp;
       out.next.pending_grasp[a.arm] = grasp;
       break;
@@ -298,8 +299,10 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
       auto path = plan_free(placed, a.arm, reasoning::home_config(arm), blockers, robot);
       if (!path) return out;
       const scene::Grasp& gr = rs.grasps(a.object)[grasp];
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::approach_opening(gr, rs.params()), 0.5, label, name));
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::release_opening(gr, rs.params()), 0.5, label, name));
       out.steps.push_back(trajectory(a.arm, pl.retreat, settings_.slow_joint_speed, label, ""));
+      // Home with the fingers as the motion was planned with.
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, geometry::yumi::kHomeGripper, 0.3, label, ""));
       out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
       out.next = placed;
       out.next.world.arm[a.arm] = reasoning::home_config(arm);

@@ -24,6 +24,10 @@ struct MotionSettings {
   uint64_t seed = 1;
   double free_joint_speed = 0.8;   // rad/s, free motions
   double slow_joint_speed = 0.35;  // rad/s, approach, lift, descent, retreat
+  // Movable objects shrink by this much in the free-motion (RRT-Connect) scene. Less than the reasoning's
+  // MotionParams::object_shrink: a free motion that grazes a neighbour slides along it and drags or tips
+  // it in physics.
+  double object_shrink = 0.0;
 };
 
 struct ValidatorStats {
