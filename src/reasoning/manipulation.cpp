@@ -6,7 +6,7 @@ namespace htamp::reasoning {
 
 PlaceMotion place_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
                          const Pose& world_T_place, const scene::Grasp& grasp, const MotionParams& params,
-                         const ArmConfig& preferred, uint64_t seed) {
+                         const ArmConfig& preferred, uint64_t seed, bool slide_in) {
   const Arm arm = ik.kinematics().arm();
   const geometry::RobotState saved_robot = scene.world.robot_state();
   const collision::ObjectId id = scene.id(object.name);
@@ -14,6 +14,10 @@ PlaceMotion place_motion(const geometry::IkSolver& ik, scene::CollisionScene& sc
   const Pose place_tcp = world_T_place * grasp.object_T_tcp;
   Pose above_tcp = place_tcp;
   above_tcp.translation().z() += params.lift;
+  if (slide_in && grasp.kind != scene::Grasp::Kind::Top) {
+    const Eigen::Vector3d approach = world_T_place.linear() * grasp.approach();
+    above_tcp.translation() = place_tcp.translation() - params.lift * approach + Eigen::Vector3d(0, 0, 0.004);
+  }
 
   PlaceMotion m;
   geometry::IkRequest req;

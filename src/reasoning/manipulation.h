@@ -23,10 +23,12 @@ struct PlaceMotion {
 };
 
 // The scene holds the query's world; the object itself is moved to the placement for the query (and put
-// back). `preferred`: the posture IK starts from (e.g. the end of the lift).
+// back). `preferred`: the posture IK starts from (e.g. the end of the lift). `slide_in` (a placement under a
+// ceiling, reasoning/shelf_entry.h): a side grasp comes in horizontally along its approach, `lift` back
+// and 4 mm up, instead of from `lift` above.
 PlaceMotion place_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
                          const Pose& world_T_place, const scene::Grasp& grasp, const MotionParams& params,
-                         const ArmConfig& preferred, uint64_t seed);
+                         const ArmConfig& preferred, uint64_t seed, bool slide_in = false);
 
 struct TransferChoice {
   bool ok = false;

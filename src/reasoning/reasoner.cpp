@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "reasoning/shelf_entry.h"
+
 namespace htamp::reasoning {
 
 namespace {
@@ -79,7 +81,7 @@ const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, con
   const QueryKey key{1, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
   return cached(cache_.places, key, stats_.place_queries, stats_.manipulation_seconds, w0, arm, object, at, [&] {
     return place_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
-                        home_config(arm), seed_ ^ key.seed());
+                        home_config(arm), seed_ ^ key.seed(), under_ceiling(problem_, problem_.movable[object], at));
   });
 }
 

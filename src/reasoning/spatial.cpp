@@ -20,7 +20,8 @@ PlacementResult sample_placement(const scene::MovableObject& object, const scene
     if (r.yaw_pivot) {
       const Eigen::Vector2d from = current.translation().head<2>() - *r.yaw_pivot;
       const Eigen::Vector2d to = p.translation().head<2>() - *r.yaw_pivot;
-      const double turn = std::atan2(to.y(), to.x()) - std::atan2(from.y(), from.x());
+      double turn = std::atan2(to.y(), to.x()) - std::atan2(from.y(), from.x());
+      if (r.turn_step > 0) turn = r.turn_step * std::round(turn / r.turn_step);
       p.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix() * current.linear();
     }
     const scene::UprightSolid s = scene::solid_at(object, p);

@@ -32,6 +32,9 @@ struct PlacementRequest {
   // at the object keeps its direction relative to the arm wherever the object goes, so the hand comes
   // at every sample as naturally as it came at the pick.
   std::optional<Eigen::Vector2d> yaw_pivot;
+  // With yaw_pivot: the turn rounded to a multiple of this (pi/2 keeps a box's footprint axes, for tight
+  // regions and stacking); 0: the exact turn.
+  double turn_step = 0;
 };
 
 struct PlacementResult {

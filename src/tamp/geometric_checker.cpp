@@ -6,6 +6,7 @@
 #include <set>
 
 #include "tamp/stacking_slots.h"
+#include "scene/overlap.h"
 
 namespace htamp::tamp {
 
@@ -40,6 +41,17 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     if (!p.ok) continue;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
+    if (std::getenv("HTAMP_DEBUG2")) {
+      std::fprintf(stderr, "DBG transfer obj %d slot %d arm %d from %.3f %.3f yaw %.2f to %.3f %.3f %.3f yaw %.2f: ok %d kin %d hard %d blockers", object, slot, arm, from.translation().x(), from.translation().y(), scene::yaw_of(from), p.pose.translation().x(), p.pose.translation().y(), p.pose.translation().z(), scene::yaw_of(p.pose), t.ok, t.kinematic, t.hard);
+      for (auto& b : t.blockers) std::fprintf(stderr, " %s", b.c_str());
+      std::fprintf(stderr, "\n");
+      for (int gi : reasoning::candidate_grasps(arm_of(arm), from, ctx.reasoner.grasps(object), ctx.reasoner.params().max_grasps)) {
+        const auto& pk = ctx.reasoner.pick(world, arm_of(arm), object, from, gi);
+        std::fprintf(stderr, "    g%d pick kin %d hard %d mov %zu", gi, pk.kinematic, pk.contacts.hard, pk.contacts.movable.size());
+        const auto& pl = ctx.reasoner.place(world, arm_of(arm), object, p.pose, gi);
+        std::fprintf(stderr, " place kin %d hard %d mov %zu\n", pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
+      }
+    }
     if (t.ok) {
       ctx.slots.assign(object, slot, p.pose);
       return t.grasp;
@@ -127,7 +139,10 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
         w.poses[r.object] = from;
         w.present[r.object] = !held.has_value();
         clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
+        clear_zone(ctx_.problem, g.symbolic(), r.object, r.from_slot, w);
+        clear_stacked_on(g.symbolic(), ctx_.slots, r.object, r.to_slot, w);
         if (!held) clear_known_blockers(g, s, r.object, r.from_slot, r.arm, w);
+        clear_known_blockers(g, s, r.object, r.to_slot, r.arm, w);
         std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
         if (!to && waits_for_bottom(g.symbolic(), ctx_.slots, r.object, r.to_slot)) continue;
         int grasp = -1;
@@ -136,6 +151,7 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
           grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed);
           if (grasp < 0) {
             // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
+            if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) continue;
             if (placed ? reject({g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)
                        : reject({g.infeas(r.object, r.to_slot)}, stats_.infeas))
               return out;
@@ -144,7 +160,20 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
           to = ctx_.slots.pose(r.object, r.to_slot);
         } else {
           reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
-          if (!t.ok && held && d.slot[r.object] != r.to_slot) {
+          if (std::getenv("HTAMP_DEBUG2")) {
+            std::fprintf(stderr, "DBG known %s ok %d hard %d held %d blockers", g.task().action_name(a).c_str(), t.ok, t.hard, held ? *held : -1);
+            for (auto& b : t.blockers) std::fprintf(stderr, " %s", b.c_str());
+            std::fprintf(stderr, "\n");
+            for (size_t o = 0; o < w.poses.size(); ++o) std::fprintf(stderr, "   %zu present %d at %.3f %.3f %.3f\n", o, (int)w.present[o], w.poses[o].translation().x(), w.poses[o].translation().y(), w.poses[o].translation().z());
+            for (int k = 0; k < 2; ++k) std::fprintf(stderr, "   arm %d: %.2f %.2f %.2f %.2f\n", k, w.arm[k][0], w.arm[k][1], w.arm[k][2], w.arm[k][3]);
+            for (int gi : reasoning::candidate_grasps(arm_of(r.arm), from, ctx_.reasoner.grasps(r.object), ctx_.reasoner.params().max_grasps)) {
+              const auto& pk = ctx_.reasoner.pick(w, arm_of(r.arm), r.object, from, gi);
+              std::fprintf(stderr, "    g%d pick kin %d hard %d mov %zu", gi, pk.kinematic, pk.contacts.hard, pk.contacts.movable.size());
+              const auto& pl = ctx_.reasoner.place(w, arm_of(r.arm), r.object, *to, gi);
+              std::fprintf(stderr, " place kin %d hard %d mov %zu\n", pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
+            }
+          }
+          if (!t.ok && (held || resampled_on_failure(g.symbolic(), r.object, r.to_slot)) && d.slot[r.object] != r.to_slot) {
             // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
             t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);
             t.ok = t.grasp >= 0;
@@ -156,7 +185,9 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
               if (b != ctx_.problem.movable[r.object].name)
                 facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
             if (reject(facts, stats_.iscrit)) return out;
-            if (reject({g.infeas(r.object, r.to_slot)}, stats_.infeas)) return out;
+            if (!resampled_on_failure(g.symbolic(), r.object, r.to_slot) &&
+                reject({g.infeas(r.object, r.to_slot)}, stats_.infeas))
+              return out;
             continue;
           }
           grasp = t.grasp;

@@ -38,7 +38,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
   reasoning::PlacementRequest r;
   const Slot& s = geometry_.symbolic().objects[object].slots[slot];
   r.surface_z = problem_.table.top_z;
-  if (stacking_region(problem_, geometry_.symbolic(), *this, object, slot, r)) {
+  if (stacking_region(problem_, geometry_.symbolic(), *this, object, slot, arm, r)) {
   } else if (s.kind == Slot::Kind::Goal) {
     const scene::Region* region = problem_.find_region(s.region);
     r.center = region->pose.translation().head<2>();
@@ -65,7 +65,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
       r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *poses_[o][k])});
     }
   }
-  constrain_by_regions(problem_, geometry_.symbolic(), *this, object, slot, r);
+  constrain_by_regions(problem_, geometry_.symbolic(), *this, object, slot, arm, r);
   return r;
 }
 

@@ -243,6 +243,10 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
     case ActionRef::Kind::MoveHolding: {
       const int grasp = r.held_grasp[a.arm];
       if (grasp < 0 || !bottom_in_place(g.symbolic(), ctx_.slots, r.world, a.object, a.to_slot)) return out;
+      // Into a zone another object still stands in: that one is in the way (and nothing else is learned).
+      for (int o : zone_occupants(ctx_.problem, g.symbolic(), r.world, a.object, a.to_slot))
+        out.facts.push_back(g.iscrit(o, a.object, a.to_slot, a.arm));
+      if (!out.facts.empty()) return out;
       // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled.
       std::optional<std::vector<ArmConfig>> path;
       const reasoning::PlaceMotion* place = nullptr;

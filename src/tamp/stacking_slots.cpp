@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "reasoning/reachability.h"
 #include "scene/overlap.h"
 #include "tamp/hybrid_context.h"
 
@@ -22,16 +23,23 @@ double half_diagonal(const Eigen::Vector2d& size) { return 0.5 * size.norm(); }
 }  // namespace
 
 bool stacking_region(const scene::Problem& p, const SymbolicTask& sym, const SlotTable& slots, int object, int slot,
-                     reasoning::PlacementRequest& r) {
+                     int arm, reasoning::PlacementRequest& r) {
   const Slot& s = sym.objects[object].slots[slot];
   if (s.kind == Slot::Kind::Handover) {
     const scene::Region& area = p.reach.both[s.zone];
     r.center = area.pose.translation().head<2>();
     r.size = area.size;
     r.surface_z = p.table.top_z;
+    // As for away slots, the held grasp keeps its direction relative to the carrying arm, to the nearest
+    // quarter turn for a box (the zone fits one object with its axes kept).
+    r.yaw_pivot = reasoning::shoulder_xy(arm == 0 ? geometry::Arm::Left : geometry::Arm::Right);
+    if (p.movable[object].shape == scene::ShapeKind::Box) r.turn_step = 0.5 * M_PI;
     return true;
   }
   if (s.kind != Slot::Kind::OnTop) return false;
+  // On a box top a box turns by quarter turns only (its footprint stays aligned with the bottom's).
+  r.yaw_pivot = reasoning::shoulder_xy(arm == 0 ? geometry::Arm::Left : geometry::Arm::Right);
+  if (p.movable[object].shape == scene::ShapeKind::Box) r.turn_step = 0.5 * M_PI;
   const std::optional<Pose> base = slots.pose(s.support, s.support_slot);
   const scene::MovableObject& bottom = p.movable[s.support];
   r.center = base ? Eigen::Vector2d(base->translation().head<2>()) : Eigen::Vector2d::Zero();
@@ -49,7 +57,7 @@ bool ignores_occupant(const SymbolicTask& sym, int object, int slot, int other, 
 }
 
 void constrain_by_regions(const scene::Problem& p, const SymbolicTask& sym, const SlotTable& slots, int object,
-                          int slot, reasoning::PlacementRequest& r) {
+                          int slot, int arm, reasoning::PlacementRequest& r) {
   const Slot& s = sym.objects[object].slots[slot];
   // A top face or a one-object zone leaves the centre a few millimetres of play: many cheap samples.
   constexpr int kTightSamples = 10;
@@ -64,7 +72,14 @@ void constrain_by_regions(const scene::Problem& p, const SymbolicTask& sym, cons
   }
   if (s.kind == Slot::Kind::Goal) {
     const scene::Region* region = p.find_region(s.region);
-    if (!region || region->capacity <= 0) return;
+    if (!region) return;
+    // Hand-over scenes: goal slots turn with the carrying arm as away slots do (quarter turns in packed
+    // regions, where a box must keep its axes to fit); not under a ceiling (a shelf is entered straight).
+    if (!sym.zones.empty() && !std::isfinite(region->clearance)) {
+      r.yaw_pivot = reasoning::shoulder_xy(arm == 0 ? geometry::Arm::Left : geometry::Arm::Right);
+      if (region->capacity > 0 && p.movable[object].shape == scene::ShapeKind::Box) r.turn_step = 0.5 * M_PI;
+    }
+    if (region->capacity <= 0) return;
     // Packed: the region's long side is cut into `capacity` cells, one object each; the slot goes into
     // the first cell where no other object has a slot standing directly (so the capacity holds and the
     // first objects leave room for the others).
@@ -98,9 +113,12 @@ void constrain_by_regions(const scene::Problem& p, const SymbolicTask& sym, cons
     return;
   }
   if (s.kind != Slot::Kind::Away || sym.zones.empty()) return;
-  // Hand-over scenes: away slots stay out of the zones and the goal regions (and their approaches).
+  // Hand-over scenes: away slots stay out of the zones and the arms' ways there (kZoneKeepOut around each:
+  // an object put away nearer is in the way of an arm placing in the zone), and off the goal regions.
+  constexpr double kZoneKeepOut = 0.25;
   for (size_t z = 0; z < sym.zones.size() && z < p.reach.both.size(); ++z)
-    r.keep_out.emplace_back(p.reach.both[z].pose.translation().head<2>(), half_diagonal(p.reach.both[z].size) + 0.05);
+    r.keep_out.emplace_back(p.reach.both[z].pose.translation().head<2>(),
+                            std::max(kZoneKeepOut, half_diagonal(p.reach.both[z].size) + 0.05));
   for (const ObjectSymbols& o : sym.objects)
     for (const Slot& g : o.slots)
       if (g.kind == Slot::Kind::Goal)
@@ -130,13 +148,21 @@ bool bottom_in_place(const SymbolicTask& sym, const SlotTable& slots, const reas
 
 namespace htamp::tamp {
 
-void clear_zone(const scene::Problem& p, const SymbolicTask& sym, int object, int slot, reasoning::WorldView& world) {
+std::vector<int> zone_occupants(const scene::Problem& p, const SymbolicTask& sym, const reasoning::WorldView& world,
+                                int object, int slot) {
+  std::vector<int> out;
   const int zone = sym.objects[object].slots[slot].zone;
-  if (zone < 0) return;
+  if (zone < 0) return out;
   const scene::Region& area = p.reach.both[zone];
   for (size_t o = 0; o < world.poses.size(); ++o)
-    if (static_cast<int>(o) != object && scene::point_inside(world.poses[o].translation().head<2>(), area.pose, area.size, 1e-9))
-      world.present[o] = false;
+    if (static_cast<int>(o) != object && world.present[o] &&
+        scene::point_inside(world.poses[o].translation().head<2>(), area.pose, area.size, 1e-9))
+      out.push_back(static_cast<int>(o));
+  return out;
+}
+
+void clear_zone(const scene::Problem& p, const SymbolicTask& sym, int object, int slot, reasoning::WorldView& world) {
+  for (int o : zone_occupants(p, sym, world, object, slot)) world.present[o] = false;
 }
 
 }  // namespace htamp::tamp
@@ -151,6 +177,30 @@ void clear_known_blockers(const TaskGeometry& g, const task::State& s, int objec
     for (const Slot& k : o.slots) stacking = stacking || k.support >= 0;
   if (!stacking || sym.objects[object].slots[slot].conf[arm].empty()) return;
   for (int b : g.known_critical(s, object, slot, arm)) world.present[b] = false;
+}
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+bool resampled_on_failure(const SymbolicTask& sym, int object, int slot) {
+  const Slot::Kind k = sym.objects[object].slots[slot].kind;
+  return k == Slot::Kind::Handover || k == Slot::Kind::OnTop;
+}
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+void clear_stacked_on(const SymbolicTask& sym, const SlotTable& slots, int object, int slot, reasoning::WorldView& world) {
+  for (size_t o = 0; o < sym.objects.size(); ++o)
+    for (size_t k = 0; k < sym.objects[o].slots.size(); ++k) {
+      const Slot& s = sym.objects[o].slots[k];
+      if (s.kind != Slot::Kind::OnTop || s.support != object || s.support_slot != slot) continue;
+      const std::optional<Pose> at = slots.pose(static_cast<int>(o), static_cast<int>(k));
+      if (at && world.present[o] && (world.poses[o].translation() - at->translation()).norm() < 1e-6)
+        world.present[o] = false;
+    }
 }
 
 }  // namespace htamp::tamp

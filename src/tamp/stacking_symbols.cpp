@@ -171,6 +171,16 @@ std::string add_stacking_symbols(const scene::Problem& p, SymbolicTask& t, const
       init += "        (in-zone " + h.pos + " " + t.zones[z] + ")\n";
       t.objects[i].slots.push_back(h);
     }
+    // The arms that get it by the hand-over may put it out of the way too (to wait on their side): as
+    // many away slots again, theirs.
+    const std::array<bool, 2> others{!reaches[i][0], !reaches[i][1]};
+    for (int k = 1; k <= options.away_slots; ++k) {
+      Slot a;
+      a.kind = Slot::Kind::Away;
+      a.pos = "p-" + t.objects[i].symbol + "-a" + std::to_string(options.away_slots + k);
+      a.arms = others;
+      t.objects[i].slots.push_back(a);
+    }
   }
   if (handover_scene)
     for (int i = 0; i < n; ++i)

@@ -8,7 +8,8 @@
 //    one has an initial slot on top of it.
 //  * each declared shared area (Problem::reach.both) is a zone that holds one object at a time; an object
 //    whose goal slots are served only by arms that do not reach it at the start gets one Handover slot
-//    per zone, reachable by both arms. Objects that start inside a zone occupy it.
+//    per zone, reachable by both arms, and as many away slots again for the arms that get it there.
+//    Objects that start inside a zone occupy it.
 //  * in such hand-over scenes a goal slot's configuration symbols are those of the arms that reach the
 //    object standing in the goal region (IK at its centre), not those reaching it at the start.
 #pragma once
