@@ -6,7 +6,6 @@
 #include <set>
 
 #include "tamp/stacking_slots.h"
-#include "scene/overlap.h"
 
 namespace htamp::tamp {
 
@@ -41,17 +40,6 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     if (!p.ok) continue;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
-    if (std::getenv("HTAMP_DEBUG2")) {
-      std::fprintf(stderr, "DBG transfer obj %d slot %d arm %d from %.3f %.3f yaw %.2f to %.3f %.3f %.3f yaw %.2f: ok %d kin %d hard %d blockers", object, slot, arm, from.translation().x(), from.translation().y(), scene::yaw_of(from), p.pose.translation().x(), p.pose.translation().y(), p.pose.translation().z(), scene::yaw_of(p.pose), t.ok, t.kinematic, t.hard);
-      for (auto& b : t.blockers) std::fprintf(stderr, " %s", b.c_str());
-      std::fprintf(stderr, "\n");
-      for (int gi : reasoning::candidate_grasps(arm_of(arm), from, ctx.reasoner.grasps(object), ctx.reasoner.params().max_grasps)) {
-        const auto& pk = ctx.reasoner.pick(world, arm_of(arm), object, from, gi);
-        std::fprintf(stderr, "    g%d pick kin %d hard %d mov %zu", gi, pk.kinematic, pk.contacts.hard, pk.contacts.movable.size());
-        const auto& pl = ctx.reasoner.place(world, arm_of(arm), object, p.pose, gi);
-        std::fprintf(stderr, " place kin %d hard %d mov %zu\n", pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
-      }
-    }
     if (t.ok) {
       ctx.slots.assign(object, slot, p.pose);
       return t.grasp;
@@ -160,19 +148,6 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
           to = ctx_.slots.pose(r.object, r.to_slot);
         } else {
           reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
-          if (std::getenv("HTAMP_DEBUG2")) {
-            std::fprintf(stderr, "DBG known %s ok %d hard %d held %d blockers", g.task().action_name(a).c_str(), t.ok, t.hard, held ? *held : -1);
-            for (auto& b : t.blockers) std::fprintf(stderr, " %s", b.c_str());
-            std::fprintf(stderr, "\n");
-            for (size_t o = 0; o < w.poses.size(); ++o) std::fprintf(stderr, "   %zu present %d at %.3f %.3f %.3f\n", o, (int)w.present[o], w.poses[o].translation().x(), w.poses[o].translation().y(), w.poses[o].translation().z());
-            for (int k = 0; k < 2; ++k) std::fprintf(stderr, "   arm %d: %.2f %.2f %.2f %.2f\n", k, w.arm[k][0], w.arm[k][1], w.arm[k][2], w.arm[k][3]);
-            for (int gi : reasoning::candidate_grasps(arm_of(r.arm), from, ctx_.reasoner.grasps(r.object), ctx_.reasoner.params().max_grasps)) {
-              const auto& pk = ctx_.reasoner.pick(w, arm_of(r.arm), r.object, from, gi);
-              std::fprintf(stderr, "    g%d pick kin %d hard %d mov %zu", gi, pk.kinematic, pk.contacts.hard, pk.contacts.movable.size());
-              const auto& pl = ctx_.reasoner.place(w, arm_of(r.arm), r.object, *to, gi);
-              std::fprintf(stderr, " place kin %d hard %d mov %zu\n", pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
-            }
-          }
           if (!t.ok && (held || resampled_on_failure(g.symbolic(), r.object, r.to_slot)) && d.slot[r.object] != r.to_slot) {
             // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
             t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);

@@ -202,7 +202,9 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
       const scene::Grasp& gr = rs.grasps(a.object)[grasp];
       // The motion was planned with the fingers as at home: they open for the approach at the pre-grasp.
       out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::approach_opening(gr, rs.params()), 0.4, label, ""));
+      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open,
+                                  pick_opening(g.symbolic(), a.object, a.to_slot, reasoning::approach_opening(gr, rs.params())),
+                                  0.4, label, ""));
       out.next.world.arm[a.arm] = pm.pregrasp;
       out.next.pending_grasp[a.arm] = grasp;
       break;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "geometry/yumi_constants.h"
 #include "reasoning/reachability.h"
 #include "scene/overlap.h"
 #include "tamp/hybrid_context.h"
@@ -201,6 +202,14 @@ void clear_stacked_on(const SymbolicTask& sym, const SlotTable& slots, int objec
       if (at && world.present[o] && (world.poses[o].translation() - at->translation()).norm() < 1e-6)
         world.present[o] = false;
     }
+}
+
+}  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+double pick_opening(const SymbolicTask& sym, int object, int slot, double opening) {
+  return sym.objects[object].slots[slot].kind == Slot::Kind::Handover ? geometry::yumi::kFingerStroke : opening;
 }
 
 }  // namespace htamp::tamp

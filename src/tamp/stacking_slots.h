@@ -87,3 +87,12 @@ void clear_stacked_on(const SymbolicTask& symbolic, const SlotTable& slots, int 
                       reasoning::WorldView& world);
 
 }  // namespace htamp::tamp
+
+namespace htamp::tamp {
+
+// The per-finger opening to approach an object at a slot with: a hand-over slot's object stands where the
+// other hand let it go (millimetres off the slot, nothing beside it in the one-object zone), so the hand
+// comes fully open; elsewhere `opening`.
+double pick_opening(const SymbolicTask& symbolic, int object, int slot, double opening);
+
+}  // namespace htamp::tamp
