@@ -10,52 +10,58 @@ namespace htamp::reasoning {
 
 namespace {
 
-// Runs the approach (backwards, from the grasp posture out to the pre-grasp) and the lift from one grasp
-// posture.
-PickMotion from_posture(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
-                        const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
-                        const ArmConfig& at_grasp, uint64_t seed) {
-  const Arm arm = ik.kinematics().arm();
-  PickMotion m;
-  m.contacts = arm_contacts(scene, arm, at_grasp, approach_opening(grasp, params), false, object.name);
-  if (m.contacts.hard) return m;
-  const Pose grasp_tcp = world_T_object * grasp.object_T_tcp;
-  const Pose pre_tcp = world_T_object * grasp.object_T_pregrasp();
+// The approach (backwards, from the grasp posture out to the pre-grasp) and the lift from one grasp
+// posture, as requests for their TCP lines.
+TcpLineRequest back_out_request(Arm arm, const Pose& world_T_object, const scene::Grasp& grasp,
+                                const MotionParams& params, const ArmConfig& at_grasp, const std::string& object,
+                                uint64_t seed) {
   TcpLineRequest a;
   a.arm = arm;
   a.start = at_grasp;
-  a.from = grasp_tcp;
-  a.to = pre_tcp;
+  a.from = world_T_object * grasp.object_T_tcp;
+  a.to = world_T_object * grasp.object_T_pregrasp();
   a.step = params.step;
   a.opening = approach_opening(grasp, params);
-  a.ignore = object.name;
+  a.ignore = object;
   a.seed = seed + 100;
-  TcpLine back_out = tcp_line(ik, scene, a);
-  m.contacts.merge(back_out.contacts);
-  if (!back_out.kinematic || m.contacts.hard) return m;
-  m.approach.assign(back_out.path.rbegin(), back_out.path.rend());
-  m.pregrasp = m.approach.front();
+  return a;
+}
 
-  // Lift with the object in the closed hand.
-  const collision::ObjectId id = scene.id(object.name);
-  const Pose saved = scene.world.object_pose(id);
-  scene.world.set_object_pose(id, world_T_object);
-  scene.world.set_arm(arm, at_grasp, 0.5 * grasp.width);
-  scene.world.attach(id, arm, grasp.object_T_tcp.inverse());
-  TcpLineRequest l = a;
-  l.from = grasp_tcp;
-  l.to = grasp_tcp;
+TcpLineRequest lift_request(const TcpLineRequest& back_out, const MotionParams& params, const scene::Grasp& grasp,
+                            uint64_t seed) {
+  TcpLineRequest l = back_out;
+  l.to = back_out.from;
   l.to.translation().z() += params.lift;
   l.opening = 0.5 * grasp.width;
   l.with_held = true;
   l.ignore.clear();
   l.seed = seed + 200;
-  TcpLine lift = tcp_line(ik, scene, l);
+  return l;
+}
+
+// What one posture of the skeleton touches in the scene's world: at the grasp, along the approach, and
+// lifting the object in the closed hand.
+PickMotion from_posture(scene::CollisionScene& scene, const scene::MovableObject& object, const Pose& world_T_object,
+                        const scene::Grasp& grasp, const MotionParams& params, const PickPosture& posture, Arm arm) {
+  PickMotion m;
+  m.contacts = arm_contacts(scene, arm, posture.at_grasp, approach_opening(grasp, params), false, object.name);
+  if (m.contacts.hard) return m;
+  const TcpLineRequest a = back_out_request(arm, world_T_object, grasp, params, posture.at_grasp, object.name, 0);
+  m.contacts.merge(line_contacts(scene, a, posture.back_out.path));
+  if (!posture.back_out.kinematic || m.contacts.hard) return m;
+  m.approach.assign(posture.back_out.path.rbegin(), posture.back_out.path.rend());
+  m.pregrasp = m.approach.front();
+
+  const collision::ObjectId id = scene.id(object.name);
+  const Pose saved = scene.world.object_pose(id);
+  scene.world.set_object_pose(id, world_T_object);
+  scene.world.set_arm(arm, posture.at_grasp, 0.5 * grasp.width);
+  scene.world.attach(id, arm, grasp.object_T_tcp.inverse());
+  m.contacts.merge(line_contacts(scene, lift_request(a, params, grasp, 0), posture.lift.path));
   scene.world.detach(id);
   scene.world.set_object_pose(id, saved);
-  m.contacts.merge(lift.contacts);
-  m.lift = std::move(lift.path);
-  m.kinematic = lift.kinematic;
+  m.lift = posture.lift.path;
+  m.kinematic = posture.lift.kinematic;
   return m;
 }
 
@@ -76,9 +82,9 @@ double release_opening(const scene::Grasp& grasp, const MotionParams& params) {
   return std::min(geometry::yumi::kFingerStroke, std::max(approach_opening(grasp, params), 0.5 * grasp.width + params.release_slack));
 }
 
-PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
-                       const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
-                       uint64_t seed) {
+PickSkeleton pick_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
+                           const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
+                           uint64_t seed) {
   const Arm arm = ik.kinematics().arm();
   const geometry::RobotState saved = scene.world.robot_state();
   geometry::IkRequest req;
@@ -90,9 +96,26 @@ PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scen
   // Postures that touch only movable objects (or nothing): the others can never be used.
   req.accept = [&](const ArmConfig& q) { return !arm_contacts(scene, arm, q, approach_opening(grasp, params), false, object.name).hard; };
   const geometry::IkResult pre = ik.solve(req);
-  PickMotion best;
+  PickSkeleton out;
   for (const ArmConfig& q : pre.solutions) {
-    PickMotion m = from_posture(ik, scene, object, world_T_object, grasp, params, q, seed);
+    PickPosture p;
+    p.at_grasp = q;
+    const TcpLineRequest a = back_out_request(arm, world_T_object, grasp, params, q, object.name, seed);
+    p.back_out = tcp_chain(ik, a);
+    if (p.back_out.kinematic) p.lift = tcp_chain(ik, lift_request(a, params, grasp, seed));
+    out.postures.push_back(std::move(p));
+  }
+  scene.world.set_robot_state(saved);
+  return out;
+}
+
+PickMotion pick_contacts(const PickSkeleton& skeleton, Arm arm, scene::CollisionScene& scene,
+                         const scene::MovableObject& object, const Pose& world_T_object, const scene::Grasp& grasp,
+                         const MotionParams& params) {
+  const geometry::RobotState saved = scene.world.robot_state();
+  PickMotion best;
+  for (const PickPosture& posture : skeleton.postures) {
+    PickMotion m = from_posture(scene, object, world_T_object, grasp, params, posture, arm);
     if (m.free()) {
       best = std::move(m);
       break;
@@ -101,6 +124,13 @@ PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scen
   }
   scene.world.set_robot_state(saved);
   return best;
+}
+
+PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
+                       const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
+                       uint64_t seed) {
+  const PickSkeleton skeleton = pick_skeleton(ik, scene, object, world_T_object, grasp, params, seed);
+  return pick_contacts(skeleton, ik.kinematics().arm(), scene, object, world_T_object, grasp, params);
 }
 
 Eigen::Vector2d shoulder_xy(Arm arm) { return Eigen::Vector2d(0.12, arm == Arm::Left ? 0.125 : -0.125); }

@@ -9,6 +9,7 @@
 
 #include "geometry/ik.h"
 #include "reasoning/contacts.h"
+#include "reasoning/tcp_line.h"
 #include "scene/grasps.h"
 
 namespace htamp::reasoning {
@@ -49,6 +50,25 @@ struct PickMotion {
 
   bool free() const { return kinematic && contacts.free(); }
 };
+
+// The part of a pick no movable object changes: the IK postures at the grasp (those touching no obstacle
+// and not the robot, the other arm as the scene has it) and from each the approach, backwards from the
+// grasp to the pre-grasp, and the lift as IK chains. pick_motion() is pick_skeleton() and then
+// pick_contacts(), what the skeleton's postures touch in the scene's world.
+struct PickPosture {
+  ArmConfig at_grasp = ArmConfig::Zero();
+  TcpLine back_out;  // grasp .. pre-grasp
+  TcpLine lift;      // grasp .. lifted (computed when back_out is kinematic)
+};
+struct PickSkeleton {
+  std::vector<PickPosture> postures;
+};
+PickSkeleton pick_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
+                           const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
+                           uint64_t seed);
+PickMotion pick_contacts(const PickSkeleton& skeleton, Arm arm, scene::CollisionScene& scene,
+                         const scene::MovableObject& object, const Pose& world_T_object, const scene::Grasp& grasp,
+                         const MotionParams& params);
 
 // The scene must hold the world of the query (apply_world); the object is `object` at world_T_object in it.
 // The scene's objects and the arm are left as they were.

@@ -71,7 +71,12 @@ const Answer& Reasoner::cached(std::map<QueryKey, Answer>& answers, const QueryK
 const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
   const QueryKey key{0, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
   return cached(cache_.picks, key, stats_.pick_queries, stats_.reachability_seconds, w0, arm, object, at, [&] {
-    return pick_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_, seed_ ^ key.seed());
+    const QueryKey sk{0, key.arm, object, grasp, w0.local_key(object, at, arm, -1.0)};
+    auto it = skeletons_.find(sk);
+    if (it == skeletons_.end() && ++stats_.pick_skeletons)
+      it = skeletons_.emplace(sk, pick_skeleton(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp],
+                                                params_, seed_ ^ sk.seed())).first;
+    return pick_contacts(it->second, arm, scene_, problem_.movable[object], at, grasps_[object][grasp], params_);
   });
 }
 

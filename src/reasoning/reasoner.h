@@ -28,7 +28,7 @@ struct ReachAnswer {
 };
 
 struct ReasonerStats {
-  long pick_queries = 0, place_queries = 0, placements = 0;
+  long pick_queries = 0, place_queries = 0, placements = 0, pick_skeletons = 0;
   double seconds = 0;  // all reasoning: the sum of the three below (clock, s)
   double reachability_seconds = 0, spatial_seconds = 0, manipulation_seconds = 0;  // picks / placements / places
 };
@@ -112,6 +112,10 @@ class Reasoner {
   };
   Blocked best_blocked(DepthSearch& ds, Arm arm, int object, const std::set<int>& fixed);
 
+  // Pick skeletons (the IK part of a pick, which the other movable objects do not change), keyed by the
+  // arm, object, grasp, the object's pose and the other arm: a pick query in a new world only checks
+  // contacts.
+  std::map<QueryKey, PickSkeleton> skeletons_;
   std::vector<std::array<bool, 2>> arm_reach_;
   uint64_t applied_ = 0;
   bool any_applied_ = false;

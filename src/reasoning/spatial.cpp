@@ -36,6 +36,22 @@ PlacementResult sample_placement(const scene::MovableObject& object, const scene
         clear = false;
       }
     if (!clear) continue;
+    if (r.hand_from) {
+      const Eigen::Vector2d c = p.translation().head<2>();
+      const Eigen::Vector2d dir = (*r.hand_from - c).normalized();
+      scene::UprightSolid hand;
+      hand.disc = true;
+      hand.radius = r.hand_radius;
+      for (double d : r.hand_stations) {
+        hand.center = c + d * dir;
+        for (const Occupant& o : r.occupied)
+          if (scene::footprints_overlap(hand, o.solid, 0.0)) {
+            out.colliders.insert(o.name);
+            clear = false;
+          }
+      }
+      if (!clear) continue;
+    }
     out.ok = true;
     out.pose = p;
     out.colliders.clear();

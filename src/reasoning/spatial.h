@@ -32,6 +32,12 @@ struct PlacementRequest {
   // at the object keeps its direction relative to the arm wherever the object goes, so the hand comes
   // at every sample as naturally as it came at the pick.
   std::optional<Eigen::Vector2d> yaw_pivot;
+  // When set, the way the hand comes from (towards this point, the arm's shoulder) must be clear of every
+  // occupant: discs of hand_radius at hand_stations (m from the placement) along it. A side grasp's hand
+  // and fingers stand there while placing and retreating.
+  std::optional<Eigen::Vector2d> hand_from;
+  double hand_radius = 0.04;
+  std::vector<double> hand_stations = {0.06, 0.10, 0.14};
 };
 
 struct PlacementResult {

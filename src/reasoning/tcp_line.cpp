@@ -6,6 +6,18 @@
 namespace htamp::reasoning {
 
 TcpLine tcp_line(const geometry::IkSolver& ik, scene::CollisionScene& scene, const TcpLineRequest& r) {
+  TcpLine out = tcp_chain(ik, r);
+  out.contacts = line_contacts(scene, r, out.path);
+  return out;
+}
+
+Contacts line_contacts(scene::CollisionScene& scene, const TcpLineRequest& r, const std::vector<ArmConfig>& path) {
+  Contacts c;
+  for (size_t i = 1; i < path.size(); ++i) c.merge(arm_contacts(scene, r.arm, path[i], r.opening, r.with_held, r.ignore));
+  return c;
+}
+
+TcpLine tcp_chain(const geometry::IkSolver& ik, const TcpLineRequest& r) {
   TcpLine out;
   const double length = (r.to.translation() - r.from.translation()).norm();
   const int n = std::max(1, static_cast<int>(std::ceil(length / r.step - 1e-9)));
@@ -25,7 +37,6 @@ TcpLine tcp_line(const geometry::IkSolver& ik, scene::CollisionScene& scene, con
     const ArmConfig& q = res.solutions.front();
     if ((q - out.path.back()).cwiseAbs().maxCoeff() > 0.25) return out;  // jumped to another branch
     out.path.push_back(q);
-    out.contacts.merge(arm_contacts(scene, r.arm, q, r.opening, r.with_held, r.ignore));
   }
   out.kinematic = true;
   return out;

@@ -28,5 +28,9 @@ struct TcpLine {
 };
 
 TcpLine tcp_line(const geometry::IkSolver& ik, scene::CollisionScene& scene, const TcpLineRequest& request);
+// The same line in two parts: the IK chain alone (no contacts: it depends on no object), and what the
+// chain's waypoints after the start touch in the scene as it stands.
+TcpLine tcp_chain(const geometry::IkSolver& ik, const TcpLineRequest& request);
+Contacts line_contacts(scene::CollisionScene& scene, const TcpLineRequest& request, const std::vector<ArmConfig>& path);
 
 }  // namespace htamp::reasoning

@@ -40,7 +40,7 @@ uint64_t WorldView::local_key(int object, const Pose& at, Arm arm, double radius
   add_pose(at);
   for (size_t i = 0; i < poses.size(); ++i) {
     if (static_cast<int>(i) == object || !present[i]) continue;
-    if ((poses[i].translation().head<2>() - c).squaredNorm() > radius * radius) continue;
+    if (radius < 0 || (poses[i].translation().head<2>() - c).squaredNorm() > radius * radius) continue;
     h = mix(h, static_cast<int64_t>(i));
     add_pose(poses[i]);
   }

@@ -25,7 +25,7 @@ struct WorldView {
   uint64_t key() const;
   // The fingerprint of what a query about `object` standing at `at` by `arm` depends on: the objects
   // within `radius` (m, in x-y) of it, the object itself at `at`, and the other arm (the querying arm
-  // starts from home in every query). The cache's key.
+  // starts from home in every query). The cache's key. radius < 0: no other object.
   uint64_t local_key(int object, const Pose& at, Arm arm, double radius) const;
 };
 

@@ -38,6 +38,10 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     if (!p.ok) continue;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
+    if (std::getenv("HTAMP_DEBUG"))
+      std::fprintf(stderr, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu\n",
+                   ctx.problem.movable[object].name.c_str(), slot, attempt, p.pose.translation().x(),
+                   p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size());
     if (t.ok) {
       ctx.slots.assign(object, slot, p.pose);
       return t.grasp;
@@ -120,6 +124,10 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
         const Pose from = ctx_.slots.pose(r.object, r.from_slot).value_or(world.poses[r.object]);
         std::optional<int> held;
         if (real && real->held[r.arm] == r.object) held = real->held_grasp[r.arm];
+        // The arm stands at the object's pre-grasp: the grasp is chosen, it is the one to carry with.
+        if (real && !held && real->held[r.arm] < 0 && real->pending_grasp[r.arm] >= 0 && !d.at[r.arm].home &&
+            d.at[r.arm].object == r.object)
+          held = real->pending_grasp[r.arm];
         WorldView w = world;
         w.poses[r.object] = from;
         w.present[r.object] = !held.has_value();

@@ -1,6 +1,9 @@
 #include "tamp/htamp_planner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/error.h"
 #include "sim/problem_hash.h"
@@ -96,7 +99,9 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     HtampContext ctx{problem, geometry, reasoner, slots, {}, {}};
     GeometricChecker checker(ctx);
     task::FfHeuristic ff(task);
-    task::CheckedRelaxedPlanHeuristic heuristic(task, ff, checker, options.max_updates);
+    const int max_updates =
+        std::max(options.max_updates, options.max_updates_per_object * static_cast<int>(problem.movable.size()));
+    task::CheckedRelaxedPlanHeuristic heuristic(task, ff, checker, max_updates);
     const task::State start = task::initial_state(task);
     MotionSettings ms = options.rrt;
     ms.seed = seed;
@@ -124,6 +129,12 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.cache_hits += reasoner.cache().hits;
     result.cache_misses += reasoner.cache().misses;
     result.times.reasoning += reasoner.stats().seconds;
+    if (std::getenv("HTAMP_DEBUG"))
+      std::fprintf(stderr, "trial %d: reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
+                   trial + 1, reasoner.stats().pick_queries, reasoner.stats().pick_skeletons,
+                   reasoner.stats().place_queries, reasoner.stats().placements, reasoner.stats().seconds,
+                   reasoner.stats().reachability_seconds, reasoner.stats().spatial_seconds,
+                   reasoner.stats().manipulation_seconds);
     result.times.reachability += reasoner.stats().reachability_seconds;
     result.times.spatial += reasoner.stats().spatial_seconds;
     result.times.manipulation += reasoner.stats().manipulation_seconds;

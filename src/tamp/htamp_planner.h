@@ -21,7 +21,12 @@ struct HtampOptions {
   uint64_t seed = 1;            // every random choice of every trial derives from it
   double timeout = 60;          // s for everything (0: none)
   int max_trials = 5;           // restarts with resampled geometry (Alg. 3's Max)
-  int max_updates = 20;         // state updates per heuristic evaluation (Alg. 2's Max)
+  // State updates per heuristic evaluation (Alg. 2's Max); a state still rejected after them counts as
+  // a dead end. At least 4 per movable object: in clutter each learned isCrit fact is one update, and a
+  // crowded table needs many before a relaxed plan passes (clutter-30 needed more than 20 in the start
+  // state alone).
+  int max_updates = 20;
+  int max_updates_per_object = 4;
   int away_slots = 2;           // places per object to put it out of the way
   long max_plateau_evaluations = 400;  // a trial's hill-climbing gives up on larger plateaus
   std::string domain_file;      // default: domains/tabletop/htamp-domain.pddl

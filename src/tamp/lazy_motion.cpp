@@ -130,6 +130,12 @@ std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free_uncached(co
   return std::nullopt;
 }
 
+bool LazyMotionValidator::held_goal(int object) const {
+  for (const scene::Literal& l : ctx_.problem.goal)
+    if (l.predicate == scene::Literal::Predicate::Holding && l.args.at(1) == ctx_.problem.movable[object].name) return true;
+  return false;
+}
+
 LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, const ActionRef& a, const std::string& label) {
   Outcome out;
   out.next = r;
@@ -154,25 +160,38 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
       WorldView w = r.world;
       w.poses[a.object] = *at;
       w.present[a.object] = true;
-      // The grasp the heuristic found for carrying the object first, then the other free ones, until one
-      // has a motion.
-      std::vector<int> order;
-      auto tg = ctx_.transfer_grasp.find({a.object, a.to_slot, a.arm});
-      if (tg != ctx_.transfer_grasp.end()) order.push_back(tg->second);
-      // Then the grasps that also put the object down at one of its other sampled slots, then the rest.
-      std::vector<int> later;
-      for (int gi : reasoning::candidate_grasps(arm, *at, rs.grasps(a.object), rs.params().max_grasps)) {
-        if (!order.empty() && gi == order.front()) continue;
-        bool places = false;
-        const int n_slots = static_cast<int>(g.symbolic().objects[a.object].slots.size());
-        for (int k = 0; k < n_slots && !places; ++k) {
+      // Grasps that also put the object down at one of its other sampled slots first — the heuristic's
+      // carrying grasp before the others — then the rest.
+      const bool goal_object = held_goal(a.object);
+      const int n_slots = static_cast<int>(g.symbolic().objects[a.object].slots.size());
+      auto places = [&](int gi) {
+        if (!rs.pick(w, arm, a.object, *at, gi).free()) return false;
+        for (int k = 0; k < n_slots; ++k) {
           const std::optional<Pose> p = ctx_.slots.pose(a.object, k);
-          if (k == a.to_slot || !p || !rs.pick(w, arm, a.object, *at, gi).free()) continue;
-          places = rs.place(w, arm, a.object, *p, gi).free();
+          if (k != a.to_slot && p && rs.place(w, arm, a.object, *p, gi).free()) return true;
         }
-        (places ? order : later).push_back(gi);
+        return false;
+      };
+      std::vector<int> order, later;
+      auto tg = ctx_.transfer_grasp.find({a.object, a.to_slot, a.arm});
+      const int known = tg == ctx_.transfer_grasp.end() ? -1 : tg->second;
+      if (known >= 0) (goal_object || places(known) ? order : later).push_back(known);
+      for (int gi : reasoning::candidate_grasps(arm, *at, rs.grasps(a.object), rs.params().max_grasps))
+        if (gi != known) (places(gi) ? order : later).push_back(gi);
+      if (order.empty() && !goal_object && g.symbolic().objects[a.object].slots[a.to_slot].kind != Slot::Kind::Goal) {
+        // None places where the object's slots are: a grasp that also puts it down at an away slot not
+        // sampled so far (the pick commits the grasp).
+        for (int k = 0; k < n_slots && order.empty(); ++k) {
+          if (k == a.to_slot || ctx_.slots.pose(a.object, k) ||
+              g.symbolic().objects[a.object].slots[k].kind != Slot::Kind::Away)
+            continue;
+          const int gi = sample_slot(ctx_, w, a.arm, a.object, k, *at, std::nullopt);
+          if (gi >= 0) order.push_back(gi);
+        }
       }
-      order.insert(order.end(), later.begin(), later.end());
+      // A grasp that places nowhere is tried only when none is known to place: once picked with it, the
+      // object could not be put down (the search would walk into a dead end).
+      if (order.empty() || goal_object) order.insert(order.end(), later.begin(), later.end());
       int grasp = -1, tried = 0;
       std::optional<std::vector<ArmConfig>> path;
       std::set<std::string> blockers;

@@ -54,6 +54,7 @@ class LazyMotionValidator : public task::TransitionValidator {
     Realized next;
   };
   Outcome realize(const Realized& r, const ActionRef& a, const std::string& label);
+  bool held_goal(int object) const;  // a (holding ?arm object) goal names it
   // RRT-Connect in the realized world; nullopt on failure with the movable blockers in `blockers`.
   std::optional<std::vector<ArmConfig>> plan_free(const Realized& r, int arm, const ArmConfig& goal,
                                                   std::vector<std::string>& blockers, bool& robot_blocked);
