@@ -16,6 +16,7 @@ add_library(htamp_task STATIC
   relaxed_exploration.cpp
   mutexes.cpp
   h2_pruning.cpp
+  pattern_dead_ends.cpp
   reasonable_orderings.cpp
   ff_planner.cpp
   plan_validator.cpp

@@ -6,6 +6,7 @@
 
 #include "task/h2_pruning.h"
 #include "task/landmarks.h"
+#include "task/pattern_dead_ends.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
 
@@ -81,6 +82,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   };
   // Evaluates the node's state and puts its successors into the open lists; false on a dead end.
   auto expand = [&](State s, int id) {
+    if (options.pattern_dead_ends && options.pattern_dead_ends->dead_end(s)) return false;
     Evaluation e = evaluate_and_learn(task, heuristic, s, goal, stats);
     if (e.dead_end || h2_dead_end(s)) return false;
     if (!e.learned_facts.empty()) {

@@ -16,6 +16,8 @@
 
 namespace htamp::task {
 
+class PatternDeadEnds;
+
 struct BestFirstOptions {
   bool use_helpful_actions = true;
   bool use_landmarks = false;
@@ -34,6 +36,8 @@ struct BestFirstOptions {
   // Aim at this conjunction instead of the task's goal; empty: the task's goal. With another goal,
   // an exhausted search proves nothing about the task (the result is then Failed).
   std::vector<FactId> goal;
+  // States these projections prove dead ends (for the task's goal) are not expanded; optional.
+  const PatternDeadEnds* pattern_dead_ends = nullptr;
 };
 
 SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, const State& start,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "task/goal_agenda.h"
 #include "task/mutexes.h"
@@ -32,7 +33,7 @@ std::vector<FactId> sorted_union(std::vector<FactId> a, const std::vector<FactId
 // goals, one at a time, asked again after each (at most `max_detours` per entry).
 SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& start,
                           const std::vector<std::vector<FactId>>& agenda, const PlannerOptions& options,
-                          OrderingOracle* oracle, int max_detours = 64) {
+                          OrderingOracle* oracle, const PatternDeadEnds* dead_ends, int max_detours = 64) {
   SearchResult out;
   State current = start;
   std::vector<FactId> kept;
@@ -42,6 +43,7 @@ SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& s
     ehc.validator = options.validator;
     ehc.max_plateau_evaluations = options.max_plateau_evaluations;
     ehc.goal = goal;
+    ehc.pattern_dead_ends = dead_ends;
     SearchResult r = enforced_hill_climbing(task, heuristic, current, ehc);
     out.statistics += r.statistics;
     if (r.status == SearchStatus::Solved) {
@@ -84,23 +86,54 @@ SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& s
   return out;
 }
 
+// Computes the projections into `kept` (unless the task has dynamic facts; kept only where they find
+// dead ends). Returns the status to stop with when they prove the task unsolvable or time runs out.
+std::optional<SearchStatus> compute_pattern_dead_ends(const Task& task, const State& start, const PlannerOptions& options,
+                                                      const PatternDeadEndOptions& patterns, PlannerResult& out,
+                                                      std::unique_ptr<PatternDeadEnds>& kept) {
+  kept.reset();
+  try {
+    kept = std::make_unique<PatternDeadEnds>(task, start, options.deadline, patterns);
+  } catch (const TimeoutError&) {
+    return SearchStatus::Timeout;
+  }
+  out.patterns = kept->statistics();
+  ++out.pattern_rounds;
+  if (kept->start_dead()) return SearchStatus::Unsolvable;
+  if (!kept->active()) kept.reset();
+  return std::nullopt;
+}
+
 }  // namespace
 
 PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, const State& start, const PlannerOptions& options) {
   PlannerResult out;
   SearchStatistics total;
+  std::unique_ptr<PatternDeadEnds> dead_ends;
+  const bool patterns = options.pattern_dead_ends &&
+                        std::none_of(task.facts.begin(), task.facts.end(), [](const Fact& f) { return f.dynamic; });
+  // Proven unsolvable by the projections, or out of time while computing them.
+  auto stop_with = [&](SearchStatus status) {
+    out.result = SearchResult{};
+    out.result.status = status;
+    out.result.statistics = total;
+    return out;
+  };
   if (options.mode != SearchMode::BestFirst) {
     const bool agenda_possible = options.goal_agenda && heuristic.supports_other_goals();
     std::vector<std::vector<FactId>> agenda{task.goal};
     if (agenda_possible) agenda = compute_goal_agenda(task);
-    SearchResult r = climb_agenda(task, heuristic, start, agenda, options, nullptr);
+    SearchResult r = climb_agenda(task, heuristic, start, agenda, options, nullptr, nullptr);
     total += r.statistics;
+    if (r.status == SearchStatus::Failed && patterns)
+      if (auto stop = compute_pattern_dead_ends(task, start, options, options.first_patterns, out, dead_ends))
+        return stop_with(*stop);
     // Second try: the same agenda, with detours to the landmarks that must come before each entry.
     if (r.status == SearchStatus::Failed && agenda_possible && options.reasonable_orderings) {
       out.used_reasonable_orderings = true;
       try {
         OrderingOracle oracle(task, start, options.deadline);
-        r = climb_agenda(task, heuristic, start, agenda, options, &oracle);
+        r = climb_agenda(task, heuristic, start, agenda, options, &oracle, dead_ends.get());
       } catch (const TimeoutError&) {
         r.status = SearchStatus::Timeout;
       }
@@ -112,15 +145,37 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
       return out;
     }
     out.used_fallback = true;
+  } else if (patterns) {
+    if (auto stop = compute_pattern_dead_ends(task, start, options, options.first_patterns, out, dead_ends))
+      return stop_with(*stop);
   }
   BestFirstOptions bfs;
-  bfs.use_landmarks = options.landmarks_in_best_first;
-  if (bfs.use_landmarks && options.goal_agenda && heuristic.supports_other_goals()) bfs.goal_agenda = compute_goal_agenda(task);
+  if (options.landmarks_in_best_first && options.goal_agenda && heuristic.supports_other_goals())
+    bfs.goal_agenda = compute_goal_agenda(task);
   bfs.deadline = options.deadline;
   bfs.validator = options.validator;
-  out.result = greedy_best_first_search(task, heuristic, start, bfs);
-  total += out.result.statistics;
-  out.result.statistics = total;
+  auto best_first = [&](long max_states) {
+    bfs.pattern_dead_ends = dead_ends.get();
+    // Not where the projections found dead ends: the landmark count rewards reaching landmarks early,
+    // which leads into them (elevator 124: 1 000 expansions without it, 770 000 with it and unsolved).
+    bfs.use_landmarks = options.landmarks_in_best_first && !dead_ends;
+    bfs.max_states = max_states;
+    out.result = greedy_best_first_search(task, heuristic, start, bfs);
+    total += out.result.statistics;
+    out.result.statistics = total;
+  };
+  // A second round only where the first found dead ends or ran out of budget: otherwise no pair of
+  // goal objects has dead abstract states, and no larger pattern is tried.
+  if (!patterns || (!dead_ends && !out.patterns.budget_exhausted)) {
+    best_first(bfs.max_states);
+    return out;
+  }
+  const long max_states = bfs.max_states;
+  best_first(std::min(options.first_round_states, max_states));
+  if (out.result.status != SearchStatus::Failed || options.first_round_states >= max_states) return out;
+  // Second round: larger projections, best-first search again.
+  if (auto stop = compute_pattern_dead_ends(task, start, options, options.patterns, out, dead_ends)) return stop_with(*stop);
+  best_first(max_states);
   return out;
 }
 

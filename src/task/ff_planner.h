@@ -1,10 +1,15 @@
 // FF's search strategy: enforced hill-climbing with helpful-action pruning, goal entry by goal entry
 // along the goal agenda (goal_agenda.h), and when it fails, greedy best-first search from the start on
 // the same heuristic towards the whole goal (complete). Or best-first alone.
+//
+// Where the first climb fails, projections of the task (pattern_dead_ends.h) are computed: they may
+// prove the task unsolvable outright, and otherwise keep the later searches out of the dead ends they
+// recognize.
 #pragma once
 
 #include "task/best_first_search.h"
 #include "task/enforced_hill_climbing.h"
+#include "task/pattern_dead_ends.h"
 
 namespace htamp::task {
 
@@ -26,12 +31,22 @@ struct PlannerOptions {
   bool reasonable_orderings = true;
   // The best-first search (fall-back or mode) also follows the landmark count, as LAMA does.
   bool landmarks_in_best_first = true;
+  // Projection dead-end detection, never on tasks with dynamic facts (the projections do not model
+  // them). In two rounds: small projections (`first_patterns`) once the first climb has failed (or
+  // before best-first search alone); when best-first search then registers `first_round_states`
+  // states without a plan, the larger `patterns`, and best-first search again from the start.
+  bool pattern_dead_ends = true;
+  PatternDeadEndOptions first_patterns{2, 20000, 30'000'000, 8};
+  long first_round_states = 100'000;
+  PatternDeadEndOptions patterns;
 };
 
 struct PlannerResult {
   SearchResult result;   // statistics summed over both searches
   bool used_reasonable_orderings = false;  // the second climb, with detours, ran
   bool used_fallback = false;
+  PatternDeadEndStatistics patterns;  // of the last round computed (patterns_tried > 0)
+  int pattern_rounds = 0;
 };
 
 PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, const State& start, const PlannerOptions& options);

@@ -6,7 +6,8 @@ add_executable(task_test
   validator_test.cpp
   h2_pruning_test.cpp
   tabletop_test.cpp
-  orderings_test.cpp)
+  orderings_test.cpp
+  pattern_dead_ends_test.cpp)
 target_link_libraries(task_test PRIVATE htamp_task GTest::gtest_main)
 target_compile_definitions(task_test PRIVATE
   HTAMP_PDDL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/pddl/data"

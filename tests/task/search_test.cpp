@@ -76,11 +76,14 @@ TEST(EnforcedHillClimbing, RelaxedDeadEndAtStartIsUnsolvable) {
 
 TEST(EnforcedHillClimbing, GivesUpWhereOnlyCompleteSearchProves) {
   // a on b and b on a: relaxed-solvable, really unsolvable. EHC fails; best-first search exhausts the
-  // 5 reachable states and proves it. (h^2 pruning, off here, proves it at grounding.)
+  // 5 reachable states and proves it. (h^2 pruning at grounding and the projections, off here, prove it
+  // too.)
   testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"), {}, false);
   FfHeuristic ff(l.task);
   EXPECT_EQ(enforced_hill_climbing(l.task, ff, initial_state(l.task), EhcOptions{}).status, SearchStatus::Failed);
-  PlannerResult r = plan_with_ff_strategy(l.task, ff, initial_state(l.task), PlannerOptions{});
+  PlannerOptions o;
+  o.pattern_dead_ends = false;
+  PlannerResult r = plan_with_ff_strategy(l.task, ff, initial_state(l.task), o);
   EXPECT_EQ(r.result.status, SearchStatus::Unsolvable);
   EXPECT_TRUE(r.used_fallback);
 }
