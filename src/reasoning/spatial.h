@@ -35,6 +35,12 @@ struct PlacementRequest {
   // With yaw_pivot: the turn rounded to a multiple of this (pi/2 keeps a box's footprint axes, for tight
   // regions and stacking); 0: the exact turn.
   double turn_step = 0;
+  // When set, the way the hand comes from (towards this point, the arm's shoulder) must be clear of every
+  // occupant: discs of hand_radius at hand_stations (m from the placement) along it. A side grasp's hand
+  // and fingers stand there while placing and retreating.
+  std::optional<Eigen::Vector2d> hand_from;
+  double hand_radius = 0.04;
+  std::vector<double> hand_stations = {0.06, 0.10, 0.14};
 };
 
 struct PlacementResult {
