@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <unordered_map>
 
-#include "task/pattern_dead_ends.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
 
@@ -98,7 +97,6 @@ SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, cons
           ++stats.generated;
           recall(t);
           if (!visited.insert(t).second) continue;
-          if (options.pattern_dead_ends && options.pattern_dead_ends->dead_end(t)) continue;
           int id = static_cast<int>(nodes.size());
           Evaluation e = evaluate_and_learn(task, heuristic, t, goal, stats);
           if (e.dead_end) continue;

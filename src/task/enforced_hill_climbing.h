@@ -13,8 +13,6 @@
 
 namespace htamp::task {
 
-class PatternDeadEnds;
-
 struct EhcOptions {
   bool helpful_actions_only = true;
   // FF's added-goal deletion: drop a successor that achieved a goal which its own relaxed plan
@@ -29,8 +27,6 @@ struct EhcOptions {
   long max_plateau_evaluations = 0;
   // Aim at this conjunction instead of the task's goal (an agenda entry); empty: the task's goal.
   std::vector<FactId> goal;
-  // States these projections prove dead ends (for the task's goal) are not entered; optional.
-  const PatternDeadEnds* pattern_dead_ends = nullptr;
 };
 
 SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options);

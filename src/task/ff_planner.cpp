@@ -33,7 +33,7 @@ std::vector<FactId> sorted_union(std::vector<FactId> a, const std::vector<FactId
 // goals, one at a time, asked again after each (at most `max_detours` per entry).
 SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& start,
                           const std::vector<std::vector<FactId>>& agenda, const PlannerOptions& options,
-                          OrderingOracle* oracle, const PatternDeadEnds* dead_ends, int max_detours = 64) {
+                          OrderingOracle* oracle, int max_detours = 64) {
   SearchResult out;
   State current = start;
   std::vector<FactId> kept;
@@ -43,7 +43,6 @@ SearchResult climb_agenda(const Task& task, Heuristic& heuristic, const State& s
     ehc.validator = options.validator;
     ehc.max_plateau_evaluations = options.max_plateau_evaluations;
     ehc.goal = goal;
-    ehc.pattern_dead_ends = dead_ends;
     SearchResult r = enforced_hill_climbing(task, heuristic, current, ehc);
     out.statistics += r.statistics;
     if (r.status == SearchStatus::Solved) {
@@ -123,17 +122,14 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
     const bool agenda_possible = options.goal_agenda && heuristic.supports_other_goals();
     std::vector<std::vector<FactId>> agenda{task.goal};
     if (agenda_possible) agenda = compute_goal_agenda(task);
-    SearchResult r = climb_agenda(task, heuristic, start, agenda, options, nullptr, nullptr);
+    SearchResult r = climb_agenda(task, heuristic, start, agenda, options, nullptr);
     total += r.statistics;
-    if (r.status == SearchStatus::Failed && patterns)
-      if (auto stop = compute_pattern_dead_ends(task, start, options, options.first_patterns, out, dead_ends))
-        return stop_with(*stop);
     // Second try: the same agenda, with detours to the landmarks that must come before each entry.
     if (r.status == SearchStatus::Failed && agenda_possible && options.reasonable_orderings) {
       out.used_reasonable_orderings = true;
       try {
         OrderingOracle oracle(task, start, options.deadline);
-        r = climb_agenda(task, heuristic, start, agenda, options, &oracle, dead_ends.get());
+        r = climb_agenda(task, heuristic, start, agenda, options, &oracle);
       } catch (const TimeoutError&) {
         r.status = SearchStatus::Timeout;
       }
@@ -145,10 +141,12 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
       return out;
     }
     out.used_fallback = true;
-  } else if (patterns) {
+  }
+  // The projections only for best-first search: where the climbs succeed (blocks' second climb),
+  // they would cost more than they help.
+  if (patterns)
     if (auto stop = compute_pattern_dead_ends(task, start, options, options.first_patterns, out, dead_ends))
       return stop_with(*stop);
-  }
   BestFirstOptions bfs;
   if (options.landmarks_in_best_first && options.goal_agenda && heuristic.supports_other_goals())
     bfs.goal_agenda = compute_goal_agenda(task);

@@ -2,8 +2,8 @@
 // along the goal agenda (goal_agenda.h), and when it fails, greedy best-first search from the start on
 // the same heuristic towards the whole goal (complete). Or best-first alone.
 //
-// Where the first climb fails, projections of the task (pattern_dead_ends.h) are computed: they may
-// prove the task unsolvable outright, and otherwise keep the later searches out of the dead ends they
+// Before best-first search, projections of the task (pattern_dead_ends.h) are computed: they may
+// prove the task unsolvable outright, and otherwise keep best-first search out of the dead ends they
 // recognize.
 #pragma once
 
@@ -32,9 +32,9 @@ struct PlannerOptions {
   // The best-first search (fall-back or mode) also follows the landmark count, as LAMA does.
   bool landmarks_in_best_first = true;
   // Projection dead-end detection, never on tasks with dynamic facts (the projections do not model
-  // them). In two rounds: small projections (`first_patterns`) once the first climb has failed (or
-  // before best-first search alone); when best-first search then registers `first_round_states`
-  // states without a plan, the larger `patterns`, and best-first search again from the start.
+  // them). In two rounds: small projections (`first_patterns`) before best-first search (once the
+  // climbs have failed); when best-first search then registers `first_round_states` states without a
+  // plan, the larger `patterns`, and best-first search again from the start.
   bool pattern_dead_ends = true;
   PatternDeadEndOptions first_patterns{2, 20000, 30'000'000, 8};
   long first_round_states = 100'000;

@@ -99,20 +99,14 @@ TEST(FfPlanner, DetoursSolveWhatTheGoalAgendaCannot) {
 
 TEST(FfPlanner, EnforcedHillClimbingOnlyGivesUpInsteadOfFallingBack) {
   // a on b and b on a: EHC fails; without the fall-back nothing is proven (h^2 pruning off, it would
-  // prove this at grounding; so would the projections, off here — with them, the projection onto
-  // {a, b} proves it).
+  // prove this at grounding).
   testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"), {}, false);
   FfHeuristic ff(l.task);
   PlannerOptions o;
   o.mode = SearchMode::EnforcedHillClimbingOnly;
-  o.pattern_dead_ends = false;
   PlannerResult r = plan_with_ff_strategy(l.task, ff, initial_state(l.task), o);
   EXPECT_EQ(r.result.status, SearchStatus::Failed);
   EXPECT_FALSE(r.used_fallback);
-  o.pattern_dead_ends = true;
-  r = plan_with_ff_strategy(l.task, ff, initial_state(l.task), o);
-  EXPECT_EQ(r.result.status, SearchStatus::Unsolvable);
-  EXPECT_TRUE(r.patterns.start_dead);
   o.mode = SearchMode::EnforcedHillClimbing;
   EXPECT_EQ(plan_with_ff_strategy(l.task, ff, initial_state(l.task), o).result.status, SearchStatus::Unsolvable);
 }
