@@ -39,28 +39,35 @@ TEST(HtampHeavy, PickPlaceSweepHoldsInPhysics) {
   EXPECT_GE(ok, 19);
 }
 
-// Clutter-15 seed 3 (generator with finger-wide ring gaps, clutter.h): solved by carrying ring blockers
-// away, and in MuJoCo the arm ends up holding the red target. The full verdict (nothing else disturbed) is
-// printed but not asserted yet: the executed motions still tip or push unmanipulated objects (docs/tamp.md).
-TEST(HtampHeavy, ClutterFifteenSeedThreeHoldsTheTargetInPhysics) {
+// Clutter-15 seeds 1-4 (the paper's cluttered table, side grasps): each is solved by carrying ring blockers
+// away, and in MuJoCo the full verdict holds — the red target is held, and nothing else fell, tipped or
+// was moved more than 2 cm without being manipulated. Seed 5 is planned too but its plan still tips obj03:
+// the free motion home after putting it down touches it (docs/tamp.md, "Status").
+TEST(HtampHeavy, ClutterFifteenSucceedsUnderTheFullPhysicsVerdict) {
   motion::quiet_ompl_logging();
   const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-  scene::ClutterParams cp;
-  cp.objects = 15;
-  cp.seed = 3;
-  const scene::ClutterScene cs = scene::generate_clutter(cp);
-  HtampOptions o;
-  o.timeout = 30;
-  const HtampResult r = solve_htamp(cs.problem, robot, o);
-  ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
-  ASSERT_FALSE(r.plan.empty());
-  EXPECT_EQ(r.plan.back().rfind("(pickup ", 0), 0u) << r.plan.back();
-  EXPECT_NE(r.plan.back().find(" red "), std::string::npos) << r.plan.back();
-  sim::PlanRunner runner(cs.problem, sim::RunOptions{});
-  const sim::Verdict v = runner.run(r.hybrid, "plan");
-  std::printf("clutter-15 seed 3: %zu actions, planning %.3f s, goal %s, physics %s\n", r.plan.size(), r.times.total,
-              v.goal_met ? "met" : "not met", v.success() ? "success" : "failure");
-  EXPECT_TRUE(v.goal_met);
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE("clutter-15 seed " + std::to_string(seed));
+    scene::ClutterParams cp;
+    cp.objects = 15;
+    cp.seed = seed;
+    const scene::ClutterScene cs = scene::generate_clutter(cp);
+    HtampOptions o;
+    o.timeout = 60;
+    const HtampResult r = solve_htamp(cs.problem, robot, o);
+    ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
+    ASSERT_FALSE(r.plan.empty());
+    EXPECT_EQ(r.plan.back().rfind("(pickup ", 0), 0u) << r.plan.back();
+    EXPECT_NE(r.plan.back().find(" red "), std::string::npos) << r.plan.back();
+    sim::PlanRunner runner(cs.problem, sim::RunOptions{});
+    const sim::Verdict v = runner.run(r.hybrid, "plan");
+    std::printf("clutter-15 seed %llu: %zu actions, planning %.3f s, physics %s\n",
+                static_cast<unsigned long long>(seed), r.plan.size(), r.times.total, v.success() ? "success" : "failure");
+    EXPECT_TRUE(v.goal_met);
+    EXPECT_FALSE(v.diverged);
+    for (const std::string& d : v.damage) ADD_FAILURE() << d;
+    EXPECT_TRUE(v.success());
+  }
 }
 
 }  // namespace
