@@ -99,15 +99,17 @@ MotionPlan ArmMotionPlanner::plan(const MotionQuery& query) {
     si->setup();
     RrtConnectParams params;
     params.seed = query.seed;
+    params.max_iterations = query.iteration_budget;
     params.time_budget = std::max(0.0, query.time_budget - seconds_since(t_plan));
     params.range = options_.range;
     const RrtConnectResult r = plan_rrt_connect(si, to_vector(query.start), to_vector(query.goal), params);
     out.stats.tree_states = r.tree_states;
+    out.stats.iterations = r.iterations;
     if (!r.solved) {
       out.stats.planning_seconds = seconds_since(t_plan);
       out.status = MotionStatus::Timeout;
-      out.message = "no path found within " + std::to_string(query.time_budget) + " s (" +
-                    std::to_string(r.tree_states) + " tree states)";
+      out.message = "no path found within " + std::to_string(r.iterations) + " iterations, " +
+                    std::to_string(r.seconds) + " s (" + std::to_string(r.tree_states) + " tree states)";
       for (const auto& [id, hits] : states.object_hits()) out.blockers.push_back({id, hits});
       std::sort(out.blockers.begin(), out.blockers.end(), [&](const Blocker& a, const Blocker& b) {
         const bool am = world_->object_kind(a.object) == collision::ObjectKind::Movable;

@@ -31,7 +31,11 @@ struct MotionQuery {
   Arm arm = Arm::Left;
   ArmConfig start = ArmConfig::Zero(), goal = ArmConfig::Zero();
   uint64_t seed = 0;         // same seed, same world, same query: same path
-  double time_budget = 1.0;  // s for RRT-Connect (shortcutting comes on top, bounded by its attempts)
+  // RRT-Connect's budget in iterations (RrtConnectParams::max_iterations; 0 = unbounded): what makes the
+  // answer independent of machine load. time_budget (s) stays as a safety valve; the shortcutting comes on
+  // top, bounded by its attempts.
+  unsigned iteration_budget = 0;
+  double time_budget = 1.0;
 };
 
 enum class MotionStatus {
@@ -48,6 +52,7 @@ struct MotionStats {
   long state_checks = 0;        // collision checks of single configurations
   long segment_checks = 0;      // straight segments validated
   unsigned tree_states = 0;
+  unsigned iterations = 0;      // RRT-Connect's termination checks
   int raw_waypoints = 0, waypoints = 0;
   double raw_length = 0, length = 0;  // rad, joint-space
   int shortcuts_accepted = 0;

@@ -34,7 +34,14 @@ RrtConnectResult plan_rrt_connect(const ob::SpaceInformationPtr& si, const std::
   if (params.range > 0) planner->setRange(params.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(params.time_budget));
+  unsigned checks = 0;
+  const ob::PlannerTerminationCondition out_of_iterations([&checks, &params] {
+    ++checks;
+    return params.max_iterations > 0 && checks > params.max_iterations;
+  });
+  const ob::PlannerStatus status = planner->solve(
+      ob::plannerOrTerminationCondition(out_of_iterations, ob::timedPlannerTerminationCondition(params.time_budget)));
+  out.iterations = checks;
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (out.solved) {
     auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();

@@ -12,7 +12,11 @@ namespace htamp::motion {
 
 struct RrtConnectParams {
   uint64_t seed = 0;         // every random choice of the query derives from it
-  double time_budget = 1.0;  // s of wall-clock time
+  // The budget that decides the answer: RRT-Connect's termination checks (one per extension round, plus
+  // one per start/goal sample); 0 = unbounded. Counting them, not seconds, keeps the result independent of
+  // machine load: same seed, same world, same answer.
+  unsigned max_iterations = 0;
+  double time_budget = 1.0;  // s of wall-clock time: a safety valve only, when max_iterations bounds the query
   double range = 0.0;        // longest tree extension (state-space distance); 0: OMPL's default
 };
 
@@ -21,6 +25,7 @@ struct RrtConnectResult {
   std::vector<std::vector<double>> path;   // start .. goal when solved
   double seconds = 0;
   unsigned tree_states = 0;                // states in both trees at the end
+  unsigned iterations = 0;                 // termination checks made (see RrtConnectParams::max_iterations)
 };
 
 // si must be set up, with a RealVectorStateSpace. The state space's sampler allocator is replaced by a

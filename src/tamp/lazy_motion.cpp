@@ -110,11 +110,13 @@ std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free_uncached(co
   q.start = r.world.arm[arm];
   q.goal = goal;
   q.seed = settings_.seed * 7919 + static_cast<uint64_t>(stats_.rrt_queries);
+  q.iteration_budget = settings_.iteration_budget;
   q.time_budget = settings_.time_budget;
   ++stats_.rrt_queries;
   const auto t0 = std::chrono::steady_clock::now();
   const motion::MotionPlan p = planner.plan(q);
   stats_.rrt_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats_.rrt_iterations += p.stats.iterations;
   if (p.ok()) return p.path;
   ++stats_.rrt_failures;
   if (std::getenv("HTAMP_DEBUG"))

@@ -20,7 +20,12 @@
 namespace htamp::tamp {
 
 struct MotionSettings {
-  double time_budget = 0.3;        // s per RRT-Connect query
+  // Per RRT-Connect query: the iteration budget decides (same seed, same plan, whatever the machine load);
+  // the time budget is only a safety valve far above what the iterations take. Measured on clutter 15/20
+  // (192 solved queries): median 22 iterations, 99th percentile 5.9k, max 6.9k; the former 0.3 s budget
+  // allowed 8-9k iterations on this machine under load.
+  unsigned iteration_budget = 8000;
+  double time_budget = 3.0;        // s
   uint64_t seed = 1;
   double free_joint_speed = 0.8;   // rad/s, free motions
   double slow_joint_speed = 0.35;  // rad/s, approach, lift, descent, retreat
@@ -33,6 +38,7 @@ struct MotionSettings {
 struct ValidatorStats {
   long transitions = 0, refused = 0, rrt_queries = 0, rrt_failures = 0;
   double rrt_seconds = 0;
+  long rrt_iterations = 0;
 };
 
 class LazyMotionValidator : public task::TransitionValidator {

@@ -168,6 +168,18 @@ TEST_F(PlannerTest, EnclosedHeldObjectFailsWithinItsBudget) {
   EXPECT_LT(plan.stats.planning_seconds, 1.5);  // stops at its budget (generous bound, not a speed test)
   ASSERT_FALSE(plan.blockers.empty());
   EXPECT_EQ(w.object_name(plan.blockers.front().object).rfind("cage_", 0), 0u);
+
+  // Bounded by iterations instead (what HTAMP uses): it stops at exactly that count, and a repeat with the
+  // same seed grows the very same trees — the answer does not depend on how busy the machine is.
+  q.iteration_budget = 400;
+  q.time_budget = 30;
+  const MotionPlan first = ArmMotionPlanner(w).plan(q);
+  const MotionPlan again = ArmMotionPlanner(w).plan(q);
+  EXPECT_EQ(first.status, MotionStatus::Timeout);
+  EXPECT_EQ(first.stats.iterations, 401u);  // the 401st termination check ends it
+  EXPECT_EQ(again.stats.iterations, first.stats.iterations);
+  EXPECT_EQ(again.stats.tree_states, first.stats.tree_states);
+  EXPECT_EQ(again.stats.state_checks, first.stats.state_checks);
 }
 
 TEST_F(PlannerTest, PlannedTrajectoryRespectsTheModelsLimits) {
