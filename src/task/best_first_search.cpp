@@ -6,6 +6,7 @@
 
 #include "task/h2_pruning.h"
 #include "task/landmarks.h"
+#include "task/novelty.h"
 #include "task/pattern_dead_ends.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
@@ -51,8 +52,11 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
   std::vector<Node> nodes;
   // 0: all successors by h_FF, 1: successors by helpful actions by h_FF, 2 and 3: the same by the
   // landmark count.
-  OpenList open[4];
-  long priority[4] = {0, 0, 0, 0};
+  // 4: all successors by the parent's novelty among the states with its h_FF, then by that h.
+  OpenList open[5];
+  long priority[5] = {0, 0, 0, 0, 0};
+  std::unique_ptr<NoveltyTable> novelty;
+  if (options.use_novelty) novelty = std::make_unique<NoveltyTable>(task.num_facts());
   long sequence = 0;
   int best_h = -1, best_lm = -1;
   std::vector<ActionId> applicable;
@@ -105,6 +109,8 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
       priority[1] -= options.preferred_boost;
       priority[3] -= options.preferred_boost;
     }
+    // Novelty first, h_FF among equal novelty (h fits below 2^24 in the key).
+    const int novelty_key = novelty ? novelty->record(s, e.h) * (1 << 24) + std::min(e.h, (1 << 24) - 1) : 0;
     successors.applicable_actions(s, applicable);
     for (ActionId a : applicable) {
       if (!forbidden.empty() && forbidden.contains(s, a)) continue;
@@ -112,6 +118,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
                      std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a);
       open[0].push(OpenEntry{e.h, sequence++, id, a});
       if (helpful) open[1].push(OpenEntry{e.h, sequence++, id, a});
+      if (novelty) open[4].push(OpenEntry{novelty_key, sequence++, id, a});
       if (landmarks) {
         open[2].push(OpenEntry{lm, sequence++, id, a});
         if (helpful) open[3].push(OpenEntry{lm, sequence++, id, a});
@@ -137,7 +144,7 @@ SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, co
       options.deadline.check();
       // The non-empty open list with the lowest priority counter; preferred lists win ties.
       int q = -1;
-      for (int k : {1, 3, 0, 2})
+      for (int k : {1, 3, 0, 2, 4})
         if (!open[k].empty() && (q < 0 || priority[k] < priority[q])) q = k;
       if (q < 0) break;
       ++priority[q];

@@ -5,7 +5,9 @@
 // with its h), a closed list of hashed bit-set states, and optionally a second open list with only
 // the successors reached by helpful actions, alternated with the first and boosted whenever h
 // improves. Optionally (use_landmarks) the landmark-count heuristic (landmarks.h) guides two more
-// open lists, alternated with h_FF's as in LAMA; h_FF still detects dead ends. Ties are broken
+// open lists, alternated with h_FF's as in LAMA; h_FF still detects dead ends. Optionally
+// (use_novelty) one more list orders the successors by their parent's novelty among the states
+// of equal h_FF (novelty.h), then by h_FF, so plateaus are explored breadth-wise. Ties are broken
 // first-in first-out, so the search is deterministic. When the open lists run empty, the task is
 // proven unsolvable.
 #pragma once
@@ -21,6 +23,9 @@ class PatternDeadEnds;
 struct BestFirstOptions {
   bool use_helpful_actions = true;
   bool use_landmarks = false;
+  // A further open list (novelty.h): successors ordered by their parent's novelty among the evaluated
+  // states with the same h_FF, then by h_FF; it explores plateaus where h_FF alone circles.
+  bool use_novelty = false;
   std::vector<std::vector<FactId>> goal_agenda;  // orders the goal landmarks (landmarks.h); may be empty
   int preferred_boost = 1000;
   Deadline deadline;

@@ -151,6 +151,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
   if (options.landmarks_in_best_first && options.goal_agenda && heuristic.supports_other_goals())
     bfs.goal_agenda = compute_goal_agenda(task);
   bfs.deadline = options.deadline;
+  bfs.use_novelty = options.novelty_in_best_first;
   bfs.validator = options.validator;
   auto best_first = [&](long max_states) {
     bfs.pattern_dead_ends = dead_ends.get();

@@ -31,6 +31,8 @@ struct PlannerOptions {
   bool reasonable_orderings = true;
   // The best-first search (fall-back or mode) also follows the landmark count, as LAMA does.
   bool landmarks_in_best_first = true;
+  // The best-first search also follows novelty within h_FF's plateaus (BestFirstOptions::use_novelty).
+  bool novelty_in_best_first = true;
   // Projection dead-end detection, never on tasks with dynamic facts (the projections do not model
   // them). In two rounds: small projections (`first_patterns`) before best-first search (once the
   // climbs have failed); when best-first search then registers `first_round_states` states without a

@@ -3,11 +3,14 @@
 // relaxed plans).
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include "task/best_first_search.h"
 #include "task/checked_heuristic.h"
 #include "task/enforced_hill_climbing.h"
 #include "task/ff_heuristic.h"
 #include "task/ff_planner.h"
+#include "task/novelty.h"
 #include "task/plan_validator.h"
 #include "task/successor.h"
 #include "test_support.h"
@@ -119,6 +122,64 @@ TEST(BestFirstSearch, WithoutHelpfulActionsAlsoSolves) {
   SearchResult r = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
   ASSERT_EQ(r.status, SearchStatus::Solved);
   EXPECT_TRUE(valid_in_pddl(l, r.plan));
+}
+
+State state_with(int n, std::initializer_list<FactId> facts) {
+  State s(n);
+  for (FactId f : facts) s.set(f);
+  return s;
+}
+
+TEST(Novelty, NewFactThenNewPairThenNothingNew) {
+  NoveltyTable t(4);
+  EXPECT_EQ(t.record(state_with(4, {0, 1}), 0), 1);
+  EXPECT_EQ(t.record(state_with(4, {0, 1}), 0), 3);  // seen
+  EXPECT_EQ(t.record(state_with(4, {2}), 0), 1);     // fact 2 is new
+  EXPECT_EQ(t.record(state_with(4, {0, 2}), 0), 2);  // both facts seen, the pair not
+  EXPECT_EQ(t.record(state_with(4, {0, 2}), 0), 3);
+  EXPECT_EQ(t.record(state_with(4, {1}), 0), 3);
+  // Another partition has seen nothing.
+  EXPECT_EQ(t.record(state_with(4, {0, 1}), 5), 1);
+  EXPECT_EQ(t.record(state_with(4, {2}), 5), 1);
+  EXPECT_EQ(t.record(state_with(4, {1, 2}), 5), 2);
+  EXPECT_EQ(t.record(state_with(4, {1, 2}), 0), 2);  // partition 0 had 1 and 2, never together
+  EXPECT_EQ(t.record(state_with(4, {0, 1, 2}), 0), 3);
+}
+
+TEST(Novelty, WithoutPairsOnlyNewFactsCount) {
+  NoveltyTable t(4, /*max_pair_facts=*/3);
+  EXPECT_EQ(t.record(state_with(4, {0, 1}), 0), 1);
+  EXPECT_EQ(t.record(state_with(4, {2}), 0), 1);
+  EXPECT_EQ(t.record(state_with(4, {0, 2}), 0), 3);  // a new pair, not tracked
+  EXPECT_EQ(t.record(state_with(4, {3}), 0), 1);
+}
+
+TEST(BestFirstSearch, WithNoveltyListSolvesAndIsDeterministic) {
+  for (const char* problem : {"gripper-4.pddl", "blocks-3.pddl"}) {
+    std::string domain = std::string(problem).rfind("gripper", 0) == 0 ? "gripper-domain.pddl" : "blocks-domain.pddl";
+    testing::Loaded l = load(data_file(domain), data_file(problem));
+    FfHeuristic ff(l.task);
+    BestFirstOptions o;
+    o.use_novelty = true;
+    SearchResult a = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
+    SearchResult b = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
+    ASSERT_EQ(a.status, SearchStatus::Solved) << problem;
+    EXPECT_TRUE(reaches_goal(l.task, a.plan)) << problem;
+    EXPECT_TRUE(valid_in_pddl(l, a.plan)) << problem;
+    EXPECT_EQ(a.plan, b.plan) << problem;
+    EXPECT_EQ(a.statistics.expanded, b.statistics.expanded) << problem;
+  }
+}
+
+TEST(BestFirstSearch, WithNoveltyListStillProvesUnsolvable) {
+  testing::Loaded l = load(data_file("blocks-domain.pddl"), data_file("unsolvable.pddl"), {}, false);
+  FfHeuristic ff(l.task);
+  BestFirstOptions o;
+  o.h2_dead_ends = false;
+  o.use_novelty = true;
+  SearchResult r = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
+  EXPECT_EQ(r.status, SearchStatus::Unsolvable);
+  EXPECT_EQ(r.statistics.expanded, 5);
 }
 
 TEST(Planner, DeterministicPlans) {
