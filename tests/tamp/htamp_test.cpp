@@ -6,8 +6,7 @@
 
 #include <algorithm>
 
-#include "geometry/model_paths.h"
-#include "motion/ompl_logging.h"
+#include "yumi_model.h"
 #include "scene/clutter.h"
 #include "sim/pick_place.h"
 #include "sim/plan_json.h"
@@ -21,11 +20,7 @@
 namespace htamp::tamp {
 namespace {
 
-const geometry::RobotModel& yumi() {
-  motion::quiet_ompl_logging();
-  static const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-  return model;
-}
+using testing::yumi;
 
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 

@@ -6,8 +6,7 @@
 
 #include <algorithm>
 
-#include "geometry/model_paths.h"
-#include "motion/ompl_logging.h"
+#include "yumi_model.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "sim/plan_runner.h"
@@ -21,11 +20,7 @@
 namespace htamp::tamp {
 namespace {
 
-const geometry::RobotModel& yumi() {
-  motion::quiet_ompl_logging();
-  static const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-  return model;
-}
+using testing::yumi;
 
 scene::Problem load(const std::string& relative) {
   return scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/" + relative);
