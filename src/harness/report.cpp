@@ -25,6 +25,13 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// "24x" for the paper's time over ours; one decimal below 10, so that a slower run reads "0.3x", not "0x".
+std::string speedup_cell(double paper_seconds, double our_seconds) {
+  if (our_seconds <= 0) return "-";
+  const double ratio = paper_seconds / our_seconds;
+  return fmt(ratio < 10 ? "%.1fx" : "%.0fx", ratio);
+}
+
 }  // namespace
 
 std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
@@ -107,7 +114,7 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
          << fmt("%.3f", g.mean_total) << " | " << fmt("%.3f", g.median_total) << " | " << fmt("%.3f", g.max_total)
          << " | " << fmt("%.1f", p->time_htamp) << " | " << fmt("%.0f", p->time_ap1) << " | "
          << fmt("%.1f", p->time_ap2) << " | "
-         << (g.mean_total > 0 ? fmt("%.0fx", p->time_htamp / g.mean_total) : std::string("-")) << " |\n";
+         << speedup_cell(p->time_htamp, g.mean_total) << " |\n";
     }
     md << "\n## Table 2: where the planning time goes (mean per run, s)\n\n"
        << "| problem | task search ours | geometric reasoning ours (reach / spatial / manip) | paper reach + spatial + manip | motion planning ours | paper motion |\n"

@@ -115,6 +115,11 @@ TEST(Report, RepeatedSeedWithAnotherPlanIsFlagged) {
   EXPECT_NE(md.find("gave different plans"), std::string::npos);
 }
 
+TEST(Report, SlowerThanThePaperReadsAsAFractionalSpeedUp) {
+  const std::string md = markdown_report({run("clutter-20", 20, 1, 1, false, 40.0)}, "sweep");
+  EXPECT_NE(md.find("| 0.3x |"), std::string::npos) << md;  // 11.8 s / 40 s
+}
+
 TEST(Report, TablesStandBesideThePapersNumbers) {
   std::vector<RunRecord> runs = {run("clutter-20", 20, 1, 1, true, 0.5), run("tray-shelf", 9, 0, 1, true, 3.0)};
   std::string md = markdown_report(runs, "sweep");
