@@ -11,6 +11,7 @@
 #include "geometry/model_paths.h"
 #include "harness/report.h"
 #include "harness/sweep.h"
+#include "motion/ompl_logging.h"
 
 namespace htamp::cli {
 
@@ -25,6 +26,7 @@ void register_harness_commands(CLI::App& app, CommandContext& ctx) {
   sweep->add_option("--out,-o", sweep_args->out, "write runs.csv, report.md and plans/ here");
   sweep->add_option("--only", sweep_args->only, "run only the groups with these labels");
   sweep->callback([sweep_args, &ctx] {
+    motion::quiet_ompl_logging();  // the progress lines, not OMPL's per-query chatter, on stderr
     const harness::Experiment e = harness::load_experiment_file(sweep_args->config);
     const auto robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
     harness::SweepOptions o;
