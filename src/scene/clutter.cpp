@@ -53,17 +53,18 @@ MovableObject random_object(SeededRandom& rng, const std::string& name, double h
   return o;
 }
 
-// The corridor grasp: the target's side grasp whose approach is closest to the corridor yaw; among equals
-// the one nearest the target's mid-height, then the first (roll 0).
-const Grasp* corridor_grasp(const std::vector<Grasp>& grasps, const MovableObject& target, double corridor_yaw) {
+// The side grasp of `object` whose approach points closest to `yaw` (world frame); among equals (within
+// 1e-9) the one nearest the object's mid-height, then the first (roll 0). The corridor grasp of the target
+// faces the corridor yaw; a ring blocker's grasp faces the target.
+const Grasp* side_grasp_facing(const std::vector<Grasp>& grasps, const MovableObject& object, double yaw) {
   const Grasp* best = nullptr;
   double best_err = 1e9;
   for (const Grasp& g : grasps) {
     if (g.kind != Grasp::Kind::Side) continue;
-    const Eigen::Vector3d a = target.pose.linear() * g.approach();
-    const double err = std::abs(std::remainder(std::atan2(a.y(), a.x()) - corridor_yaw, 2 * kPi)) +
-                       1e-3 * std::abs(g.height - 0.5 * target.height());
-    if (err < best_err) {
+    const Eigen::Vector3d a = object.pose.linear() * g.approach();
+    const double err = std::abs(std::remainder(std::atan2(a.y(), a.x()) - yaw, 2 * kPi)) +
+                       1e-3 * std::abs(g.height - 0.5 * object.height());
+    if (err < best_err - 1e-9) {
       best_err = err;
       best = &g;
     }
@@ -170,7 +171,7 @@ ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream)
 
   // The corridor: the path of the hand along the corridor grasp, widened; nothing but ring blockers in it.
   const std::vector<Grasp> target_grasps = object_grasps(p, p.movable[0]);
-  const Grasp* cg = corridor_grasp(target_grasps, p.movable[0], params.corridor_yaw);
+  const Grasp* cg = side_grasp_facing(target_grasps, p.movable[0], params.corridor_yaw);
   if (!cg) throw InputError("clutter: the target has no side grasp");
   UprightSolid corridor = side_grasp_hand_solid(p.movable[0].pose, *cg, params.corridor_length);
   corridor.half.y() = std::max(corridor.half.y(), params.corridor_half_width);
@@ -280,20 +281,7 @@ std::array<UprightSolid, 2> side_grasp_finger_solids(const Pose& world_T_object,
 
 const Grasp* ring_grasp(const std::vector<Grasp>& grasps, const MovableObject& blocker, const MovableObject& target) {
   const Eigen::Vector2d to_target = (target.pose.translation() - blocker.pose.translation()).head<2>();
-  const double want = std::atan2(to_target.y(), to_target.x());
-  const Grasp* best = nullptr;
-  double best_err = 1e9;
-  for (const Grasp& g : grasps) {
-    if (g.kind != Grasp::Kind::Side) continue;
-    const Eigen::Vector3d a = blocker.pose.linear() * g.approach();
-    const double err = std::abs(std::remainder(std::atan2(a.y(), a.x()) - want, 2 * kPi)) +
-                       1e-3 * std::abs(g.height - 0.5 * blocker.height());
-    if (err < best_err - 1e-9) {
-      best_err = err;
-      best = &g;
-    }
-  }
-  return best;
+  return side_grasp_facing(grasps, blocker, std::atan2(to_target.y(), to_target.x()));
 }
 
 ClutterScene generate_clutter(const ClutterParams& params) {
