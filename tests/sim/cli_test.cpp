@@ -2,18 +2,14 @@
 // with frames and a contact sheet written. Runs the built binary.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "../run_htamp.h"
 #include "render/image.h"
 #include "scene/problem_yaml.h"
 #include "sim/problem_hash.h"
 
-#ifndef HTAMP_BINARY
-#error "HTAMP_BINARY must name the htamp executable"
-#endif
 
 namespace htamp::sim {
 namespace {
@@ -22,22 +18,8 @@ namespace fs = std::filesystem;
 
 const std::string kProblem = std::string(HTAMP_SOURCE_DIR) + "/tests/sim/data/one_box.yaml";
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome run(const std::string& args) {
-  Outcome o;
-  const std::string cmd = std::string(HTAMP_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return o;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), pipe)) o.output += buf.data();
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using Outcome = htamp::testing::CommandOutcome;
+using htamp::testing::run_htamp;
 
 class Cli : public ::testing::Test {
  protected:
@@ -64,7 +46,7 @@ class Cli : public ::testing::Test {
 
 TEST_F(Cli, MalformedPlanJsonIsBadInput) {
   const std::string p = write("bad.json", "{\n  \"format\": \"htamp-plan\",\n  \"steps\": [\n");
-  const Outcome o = run("execute " + kProblem + " " + p);
+  const Outcome o = run_htamp("execute " + kProblem + " " + p);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("bad.json:"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("malformed JSON"), std::string::npos) << o.output;
@@ -72,7 +54,7 @@ TEST_F(Cli, MalformedPlanJsonIsBadInput) {
 
 TEST_F(Cli, PlanForAnotherSceneIsRefused) {
   const std::string p = plan("other.json", "fnv1a64:0000000000000000", R"({"type": "wait", "duration": 0.1})");
-  const Outcome o = run("execute " + kProblem + " " + p);
+  const Outcome o = run_htamp("execute " + kProblem + " " + p);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("the plan is for problem"), std::string::npos) << o.output;
 }
@@ -80,13 +62,13 @@ TEST_F(Cli, PlanForAnotherSceneIsRefused) {
 TEST_F(Cli, UnknownObjectIsBadInput) {
   const std::string p =
       plan("unknown.json", hash_, R"({"type": "gripper", "arm": "left", "command": "close", "object": "zebra"})");
-  const Outcome o = run("execute " + kProblem + " " + p);
+  const Outcome o = run_htamp("execute " + kProblem + " " + p);
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("steps[0].object: unknown object 'zebra'"), std::string::npos) << o.output;
 }
 
 TEST_F(Cli, MissingProblemFileIsBadInput) {
-  const Outcome o = run("execute " + (dir_ / "nope.yaml").string() + " " + plan("p.json", hash_, ""));
+  const Outcome o = run_htamp("execute " + (dir_ / "nope.yaml").string() + " " + plan("p.json", hash_, ""));
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("nope.yaml"), std::string::npos) << o.output;
 }
@@ -95,7 +77,7 @@ TEST_F(Cli, WaitingPlanMeetsAGoalThatAlreadyHoldsAndRecordsFrames) {
   const std::string p = plan("wait.json", hash_, R"j({"type": "wait", "duration": 0.4, "action": "(wait)"})j");
   const fs::path frames = dir_ / "frames";
   const std::string sheet = (dir_ / "sheet.png").string();
-  const Outcome o = run("execute " + kProblem + " " + p + " --settle 0.2 --fps 10 --width 320 --height 240 --frames " +
+  const Outcome o = run_htamp("execute " + kProblem + " " + p + " --settle 0.2 --fps 10 --width 320 --height 240 --frames " +
                         frames.string() + " --contact-sheet " + sheet);
   EXPECT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("\"goal_met\": true"), std::string::npos) << o.output;
@@ -110,7 +92,7 @@ TEST_F(Cli, WaitingPlanMeetsAGoalThatAlreadyHoldsAndRecordsFrames) {
 
 TEST_F(Cli, RenderWritesTheInitialScene) {
   const std::string png = (dir_ / "scene.png").string();
-  const Outcome o = run("render " + kProblem + " -o " + png + " --width 320 --height 240 --camera top");
+  const Outcome o = run_htamp("render " + kProblem + " -o " + png + " --width 320 --height 240 --camera top");
   EXPECT_EQ(o.exit_code, 0) << o.output;
   const render::Image img = render::read_png(png);
   EXPECT_EQ(img.width, 320);
@@ -119,7 +101,7 @@ TEST_F(Cli, RenderWritesTheInitialScene) {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) red += img.pixel(x, y)[0] > img.pixel(x, y)[1] + 80;
   EXPECT_GT(red, 30);
-  EXPECT_EQ(run("render " + kProblem + " -o " + png + " --camera sideways").exit_code, 2);
+  EXPECT_EQ(run_htamp("render " + kProblem + " -o " + png + " --camera sideways").exit_code, 2);
 }
 
 }  // namespace

@@ -18,3 +18,12 @@ gtest_discover_tests(task_test)
 add_executable(task_ipc_sweep_test ipc_sweep_test.cpp)
 target_link_libraries(task_ipc_sweep_test PRIVATE htamp_task GTest::gtest_main)
 gtest_discover_tests(task_ipc_sweep_test PROPERTIES LABELS heavy TIMEOUT 7200 DISCOVERY_TIMEOUT 30)
+
+if(TARGET htamp)
+  add_executable(task_cli_test cli_test.cpp)
+  target_link_libraries(task_cli_test PRIVATE GTest::gtest_main)
+  target_compile_definitions(task_cli_test PRIVATE HTAMP_BINARY="$<TARGET_FILE:htamp>"
+                             HTAMP_PDDL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/pddl/data")
+  add_dependencies(task_cli_test htamp)
+  gtest_discover_tests(task_cli_test DISCOVERY_TIMEOUT 30)
+endif()
