@@ -6,8 +6,8 @@
   Capsules here are native; in the URDF they are a cylinder plus two spheres (convention in yumi.urdf).
 
   ESTIMATES (no source): masses and inertias except the gripper's (ABB tooldata, 0.215 kg with fingers),
-  joint damping, armature, servo gains and force limits (arm 4..30 N m; fingers 20 N each, the Smart Gripper's
-  quoted maximum). No gravity compensation (MuJoCo 2.2 has no gravcomp): the position servos hold the arms
+  joint damping, armature, servo gains and force limits (arm 4..30 N m; gripper servo 20 N, the URDF effort and
+  the Smart Gripper's quoted maximum: with the coupling each jaw presses a held part with 10 N). No gravity compensation (MuJoCo 2.2 has no gravcomp): the position servos hold the arms
   with a small sag; a controller may add qfrc_applied = gravity torques for exact tracking.
 
   COMPOSITION (how a scene builder adds objects). This file is self-contained (no include, no mesh or texture
@@ -26,9 +26,10 @@
   (wanweiwei07/wrs, robot_sim/robots/yumi/yumi.py) puts its table surface; top-down grasps with the TCP between
   world z 0.1 and 0.4 are reachable over x 0.25 .. 0.55 (geometry/yumi_constants.h has the numbers).
 
-  Actuators (18, in this order): left arm joints in chain order, left fingers (gripper_l_joint, gripper_l_joint_m),
-  right arm, right fingers. Each is a position servo named like its joint; finger ctrl = opening per finger
-  (0 closed .. 0.025 m open; command both fingers of a gripper alike).
+  Actuators (16, in this order): left arm joints in chain order, left gripper (gripper_l_joint), right arm, right
+  gripper. Each is a position servo named like its joint; gripper ctrl = opening per finger (0 closed .. 0.025 m
+  open). The second finger (gripper_X_joint_m) has no actuator: an equality "gripper_X_mimic" couples it to the
+  first, as the URDF's mimic joint does.
 -->
 <mujoco model="yumi">
   <compiler angle="radian" autolimits="true"/>
@@ -189,7 +190,14 @@
     <!-- htamp:objects (a scene builder inserts object bodies here, just before </worldbody>) -->
   </worldbody>
 
-  <!-- Position servos, one per joint and one per finger, named like their joints. Gains, force limits,
+  <!-- The Smart Gripper moves both fingers with one servo (the URDF's mimic joint): the second finger follows
+       the first through a joint coupling, so a closing gripper centres the part between its jaws. -->
+  <equality>
+    <joint name="gripper_l_mimic" joint1="gripper_l_joint_m" joint2="gripper_l_joint" polycoef="0 1 0 0 0" solref="0.008 1" solimp="0.99 0.999 0.001"/>
+    <joint name="gripper_r_mimic" joint1="gripper_r_joint_m" joint2="gripper_r_joint" polycoef="0 1 0 0 0" solref="0.008 1" solimp="0.99 0.999 0.001"/>
+  </equality>
+
+  <!-- Position servos, one per arm joint and one per gripper, named like their joints. Gains, force limits,
        damping and armature are ESTIMATES tuned for a stable stand-still at timestep 0.002 (tests/geometry). -->
   <actuator>
     <position name="yumi_joint_1_l" joint="yumi_joint_1_l" kp="2000" ctrlrange="-2.94088 2.94088" forcerange="-30 30"/>
@@ -200,7 +208,6 @@
     <position name="yumi_joint_5_l" joint="yumi_joint_5_l" kp="300" ctrlrange="-1.53589 2.408554" forcerange="-6 6"/>
     <position name="yumi_joint_6_l" joint="yumi_joint_6_l" kp="200" ctrlrange="-3.996804 3.996804" forcerange="-4 4"/>
     <position name="gripper_l_joint" joint="gripper_l_joint" kp="5000" ctrlrange="0 0.025" forcerange="-20 20"/>
-    <position name="gripper_l_joint_m" joint="gripper_l_joint_m" kp="5000" ctrlrange="0 0.025" forcerange="-20 20"/>
     <position name="yumi_joint_1_r" joint="yumi_joint_1_r" kp="2000" ctrlrange="-2.94088 2.94088" forcerange="-30 30"/>
     <position name="yumi_joint_2_r" joint="yumi_joint_2_r" kp="2000" ctrlrange="-2.504547 0.759218" forcerange="-30 30"/>
     <position name="yumi_joint_7_r" joint="yumi_joint_7_r" kp="1000" ctrlrange="-2.94088 2.94088" forcerange="-20 20"/>
@@ -209,13 +216,13 @@
     <position name="yumi_joint_5_r" joint="yumi_joint_5_r" kp="300" ctrlrange="-1.53589 2.408554" forcerange="-6 6"/>
     <position name="yumi_joint_6_r" joint="yumi_joint_6_r" kp="200" ctrlrange="-3.996804 3.996804" forcerange="-4 4"/>
     <position name="gripper_r_joint" joint="gripper_r_joint" kp="5000" ctrlrange="0 0.025" forcerange="-20 20"/>
-    <position name="gripper_r_joint_m" joint="gripper_r_joint_m" kp="5000" ctrlrange="0 0.025" forcerange="-20 20"/>
   </actuator>
 
   <!-- home: both arms raised in front, grippers pointing down, open (geometry/yumi_constants.h kHome*).
-       qpos order = joint order: left arm (chain order), left fingers, right arm, right fingers. A scene that adds
+       qpos order = joint order: left arm (chain order), left fingers, right arm, right fingers; ctrl has one
+       value per gripper. A scene that adds
        free-joint objects must append their 7 qpos values here (or drop this keyframe). -->
   <keyframe>
-    <key name="home" qpos="-0.4097 -0.7202 0.8294 0.8249 -1.4927 -0.7577 -1.0216 0.02 0.02 0.4075 -0.7209 -0.8301 0.8248 1.492 -0.7591 1.0218 0.02 0.02" ctrl="-0.4097 -0.7202 0.8294 0.8249 -1.4927 -0.7577 -1.0216 0.02 0.02 0.4075 -0.7209 -0.8301 0.8248 1.492 -0.7591 1.0218 0.02 0.02"/>
+    <key name="home" qpos="-0.4097 -0.7202 0.8294 0.8249 -1.4927 -0.7577 -1.0216 0.02 0.02 0.4075 -0.7209 -0.8301 0.8248 1.492 -0.7591 1.0218 0.02 0.02" ctrl="-0.4097 -0.7202 0.8294 0.8249 -1.4927 -0.7577 -1.0216 0.02 0.4075 -0.7209 -0.8301 0.8248 1.492 -0.7591 1.0218 0.02"/>
   </keyframe>
 </mujoco>

@@ -24,17 +24,18 @@ constexpr double kFlangeOffset = 0.007;     // link_7 -> flange (ABB tool0) alon
 constexpr double kTcpOffset = 0.1142;       // flange -> TCP along flange z (ABB tooldata)
 constexpr double kFingerStroke = 0.025;     // per finger; opening gap = 2 * finger value
 constexpr double kMaxGripperGap = 2 * kFingerStroke;
-constexpr double kFingerForce = 20.0;       // N per finger (servo force limit in yumi.xml)
+constexpr double kGripperForce = 20.0;      // N, the one gripper servo's force limit (yumi.xml); 10 N per jaw
 constexpr double kFingerStartZ = 0.0837;    // finger span along flange z ...
 constexpr double kFingerEndZ = 0.1359;      // ... to the fingertips
 constexpr double kFingerThickness = 0.0109, kFingerWidth = 0.0212, kFingerLength = 0.0522;
 constexpr double kGripperMass = 0.215;      // kg with fingers (ABB tooldata)
 
 // ---- MuJoCo model layout (mjcf/yumi.xml) ----
-// qpos / actuator order: left arm (chain order ABB 1, 2, 7, 3, 4, 5, 6), left fingers (gripper_l_joint,
-// gripper_l_joint_m), right arm, right fingers. Objects a scene adds come after these.
+// qpos order: left arm (chain order ABB 1, 2, 7, 3, 4, 5, 6), left fingers (gripper_l_joint, gripper_l_joint_m),
+// right arm, right fingers; objects a scene adds come after these. Actuators: the same without the mimic
+// fingers (one servo per gripper, the second finger coupled to the first by an equality).
 constexpr int kRobotQpos = 18;
-constexpr int kRobotActuators = 18;
+constexpr int kRobotActuators = 16;
 
 // ---- home configuration (keyframe "home" in yumi.xml): both arms in front, grippers pointing down over
 // (0.38, +-0.2, 0.35), elbows out. Chain order, radians. ----

@@ -147,6 +147,23 @@ TEST(Mjcf, CollisionPrimitivesAgreeWithUrdf) {
   }
 }
 
+// The active joint equality that makes `joint_id` follow `driver` with the URDF mimic's multiplier and offset.
+void expect_mimic_coupling(const mjModel* m, int joint_id, const std::string& driver, const JointInfo& j) {
+  const int driver_id = mj_name2id(m, mjOBJ_JOINT, driver.c_str());
+  int found = 0;
+  for (int e = 0; e < m->neq; ++e) {
+    if (m->eq_type[e] != mjEQ_JOINT || m->eq_obj1id[e] != joint_id) continue;
+    ++found;
+    EXPECT_EQ(m->eq_obj2id[e], driver_id) << j.name;
+    EXPECT_TRUE(m->eq_active[e]) << j.name;
+    const mjtNum* poly = m->eq_data + mjNEQDATA * e;  // obj1 = poly[0] + poly[1] obj2 + ...
+    EXPECT_NEAR(poly[0], j.mimic_offset, 1e-12) << j.name;
+    EXPECT_NEAR(poly[1], j.mimic_multiplier, 1e-12) << j.name;
+    for (int k = 2; k < 5; ++k) EXPECT_EQ(poly[k], 0.0) << j.name;
+  }
+  EXPECT_EQ(found, 1) << j.name << ": one joint equality expected";
+}
+
 TEST(Mjcf, LimitsAndActuatorsAgreeWithUrdf) {
   const auto m = load_mjcf(default_mjcf_path());
   EXPECT_EQ(m->nq, yumi::kRobotQpos);
@@ -158,6 +175,12 @@ TEST(Mjcf, LimitsAndActuatorsAgreeWithUrdf) {
     EXPECT_TRUE(m->jnt_limited[id]);
     EXPECT_NEAR(m->jnt_range[2 * id], j.lower, 1e-12);
     EXPECT_NEAR(m->jnt_range[2 * id + 1], j.upper, 1e-12);
+    if (j.mimic_of >= 0) {
+      // A mimic joint has no servo of its own: an equality couples it as the URDF says.
+      EXPECT_LT(mj_name2id(m.get(), mjOBJ_ACTUATOR, j.name.c_str()), 0) << j.name;
+      expect_mimic_coupling(m.get(), id, urdf().joints()[j.mimic_of].name, j);
+      continue;
+    }
     const int act = mj_name2id(m.get(), mjOBJ_ACTUATOR, j.name.c_str());
     ASSERT_GE(act, 0) << j.name;
     EXPECT_EQ(m->actuator_trnid[2 * act], id);
@@ -166,18 +189,19 @@ TEST(Mjcf, LimitsAndActuatorsAgreeWithUrdf) {
     EXPECT_NEAR(m->actuator_ctrlrange[2 * act + 1], j.upper, 1e-12);
   }
   // Actuator order documented in yumi_constants.h: left arm (chain order), left fingers, right arm, right fingers.
-  int next = 0;
+  int next = 0, next_qpos = 0;
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const ArmChain& c = urdf().arm(arm);
     for (int k = 0; k < kArmDof; ++k) {
       EXPECT_EQ(m->actuator_trnid[2 * next], mj_name2id(m.get(), mjOBJ_JOINT, urdf().joints()[c.joints[k]].name.c_str()));
-      EXPECT_EQ(m->jnt_qposadr[m->actuator_trnid[2 * next]], next);
+      EXPECT_EQ(m->jnt_qposadr[m->actuator_trnid[2 * next]], next_qpos);
       ++next;
+      ++next_qpos;
     }
-    for (int f : c.finger_joints) {
-      EXPECT_EQ(m->actuator_trnid[2 * next], mj_name2id(m.get(), mjOBJ_JOINT, urdf().joints()[f].name.c_str()));
-      ++next;
-    }
+    next_qpos += 2;  // both fingers
+    // One servo per gripper, on the finger joint the other one mimics.
+    EXPECT_EQ(m->actuator_trnid[2 * next], mj_name2id(m.get(), mjOBJ_JOINT, urdf().joints()[c.finger_joints[0]].name.c_str()));
+    ++next;
   }
 }
 

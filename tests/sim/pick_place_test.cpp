@@ -9,15 +9,12 @@
 #include "sim/plan_runner.h"
 #include "sim/problem_hash.h"
 #include "sim/rrt_free_motion.h"
+#include "yumi_model.h"
 
 namespace htamp::sim {
 namespace {
 
-const geometry::RobotModel& robot_model() {
-  static const geometry::RobotModel model =
-      geometry::RobotModel::from_urdf_file(geometry::RobotModel::default_urdf_path());
-  return model;
-}
+using testing::robot_model;
 
 // The script as the CLI runs it: free motions by RRT-Connect.
 PickPlaceScript script_for(const PickPlaceScene& s, uint64_t seed) {

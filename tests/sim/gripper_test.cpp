@@ -1,0 +1,85 @@
+// The YuMi gripper in physics: one servo moves both fingers (the second finger is coupled to the first, as
+// the URDF's mimic joint says), so closing on a part that stands off-centre between the jaws pushes it to
+// the middle, as the real Smart Gripper does.
+#include <gtest/gtest.h>
+
+#include "scene/grasps.h"
+#include "sim/pick_place.h"
+#include "sim/plan_runner.h"
+#include "sim/problem_hash.h"
+#include "yumi_model.h"
+
+namespace htamp::sim {
+namespace {
+
+using testing::robot_model;
+
+// The part's offset from the TCP along the closing direction (TCP x), at the end of chosen plan steps.
+struct OffsetProbe : ExecutionObserver {
+  int tcp_site = -1, body = -1;
+  std::vector<double> offset_after_step;  // m, per step
+  std::vector<double> finger_gap_error;   // |finger 1 - finger 2| (m), per step
+  std::vector<int> finger_qpos;
+  void on_step_end(const mjModel*, mjData* d, int, const std::string&) override {
+    const double* x = d->site_xmat + 9 * tcp_site;  // row-major: column 0 = x[0], x[3], x[6]
+    double along = 0;
+    for (int k = 0; k < 3; ++k) along += (d->xpos[3 * body + k] - d->site_xpos[3 * tcp_site + k]) * x[3 * k];
+    offset_after_step.push_back(along);
+    finger_gap_error.push_back(std::abs(d->qpos[finger_qpos[0]] - d->qpos[finger_qpos[1]]));
+  }
+};
+
+TEST(Gripper, ClosingCentresAnOffCentreBox) {
+  PickPlaceScene s = make_pick_place_scene(1);
+  PickPlaceOptions o;
+  o.seed = 1;
+  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot_model(), o);
+  ASSERT_TRUE(script.ok) << script.message;
+
+  // Move the box 3 mm along the closing direction of the grasp the script chose: the open jaws still clear
+  // it (4 mm slack per side), but one of them now meets it first.
+  scene::MovableObject& box = s.problem.movable.front();
+  ASSERT_EQ(box.name, s.object);
+  scene::GraspPolicy top;
+  top.side = false;
+  int found = 0;
+  Eigen::Vector3d closing = Eigen::Vector3d::Zero();
+  for (const scene::Grasp& g : scene::object_grasps(box, top))
+    if (g.name == script.grasp) {
+      closing = (box.pose * g.object_T_tcp).linear().col(0);
+      ++found;
+    }
+  ASSERT_EQ(found, 1) << script.grasp;
+  const double shift = 0.003;
+  box.pose.translation() += shift * closing;
+
+  // The script up to and including the closing of the gripper: open, move above, approach, close.
+  HybridPlan plan = script.plan;
+  ASSERT_GE(plan.steps.size(), 4u);
+  ASSERT_EQ(plan.steps[3].command, GripperCommand::Close);
+  plan.steps.resize(4);
+  plan.problem.hash = problem_hash(s.problem);
+
+  RunOptions ro;
+  ro.execution.settle_time = 0.3;
+  PlanRunner runner(s.problem, ro);
+  OffsetProbe probe;
+  probe.tcp_site = mj_name2id(runner.model(), mjOBJ_SITE, "tcp_r");
+  probe.body = mj_name2id(runner.model(), mjOBJ_BODY, s.object.c_str());
+  probe.finger_qpos = runner.robot().arm[1].finger_qpos;
+  ASSERT_EQ(probe.finger_qpos.size(), 2u);
+  runner.run(plan, "gripper-test", &probe);
+  ASSERT_EQ(probe.offset_after_step.size(), 5u);  // four steps and the settled state
+
+  // Before closing the box stands off-centre by the shift; closed, it sits between the jaws.
+  EXPECT_NEAR(std::abs(probe.offset_after_step[2]), shift, 0.001);
+  EXPECT_LT(std::abs(probe.offset_after_step[3]), 0.0007) << "the closed gripper did not centre the box";
+  EXPECT_LT(std::abs(probe.offset_after_step[4]), 0.0007);
+  // Both fingers moved as one: equal openings, closed on the 35 mm box.
+  EXPECT_LT(probe.finger_gap_error[4], 0.0003);
+  const mjData* d = runner.data();
+  EXPECT_NEAR(d->qpos[probe.finger_qpos[0]] + d->qpos[probe.finger_qpos[1]], box.size.x(), 0.002);
+}
+
+}  // namespace
+}  // namespace htamp::sim
