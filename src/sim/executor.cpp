@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Dense>
+
 #include "core/error.h"
 #include "sim/trajectory_sampler.h"
 
@@ -148,6 +150,47 @@ void Executor::switch_weld(int arm, const std::string& object, bool on) {
   m_->eq_active[eq] = on ? 1 : 0;
 }
 
+bool Executor::rests_on_something(int body) const {
+  for (int i = 0; i < d_->ncon; ++i) {
+    const int b1 = m_->geom_bodyid[d_->contact[i].geom1], b2 = m_->geom_bodyid[d_->contact[i].geom2];
+    if (b1 != body && b2 != body) continue;
+    if (!robot_.is_robot_body[b1 == body ? b2 : b1]) return true;
+  }
+  return false;
+}
+
+double Executor::lower_until_contact(int arm, int body, const ExecutionOptions& o, std::vector<double>& qvel_ref,
+                                     const std::function<void()>& after_step) {
+  const ResolvedArm& ra = robot_.arm[arm];
+  const int n = static_cast<int>(ra.joint.size());
+  const double dt = m_->opt.timestep;
+  std::vector<mjtNum> jacp(3 * m_->nv), jacr(3 * m_->nv);
+  double lowered = 0;
+  while (lowered < o.release_search && !rests_on_something(body)) {
+    // Damped least squares on the TCP's 6-D Jacobian: straight down, no turn.
+    mj_jacSite(m_, d_, jacp.data(), jacr.data(), ra.tcp_site);
+    Eigen::MatrixXd jac(6, n);
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < 3; ++k) {
+        jac(k, j) = jacp[k * m_->nv + ra.dof[j]];
+        jac(3 + k, j) = jacr[k * m_->nv + ra.dof[j]];
+      }
+    Eigen::VectorXd twist = Eigen::VectorXd::Zero(6);
+    twist(2) = -o.release_speed;
+    const Eigen::MatrixXd jjt = jac * jac.transpose() + 1e-4 * Eigen::MatrixXd::Identity(6, 6);
+    const Eigen::VectorXd qdot = jac.transpose() * jjt.ldlt().solve(twist);
+    for (int j = 0; j < n; ++j) {
+      ctrl_hold_[ra.actuator[j]] += qdot(j) * dt;
+      qvel_ref[ra.dof[j]] = qdot(j);
+    }
+    physics_step(o, qvel_ref);
+    after_step();
+    lowered += o.release_speed * dt;
+  }
+  for (int j = 0; j < n; ++j) qvel_ref[ra.dof[j]] = 0;
+  return lowered;
+}
+
 ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& options) {
   apply_initial(plan);
   ExecutionResult result;
@@ -203,6 +246,11 @@ ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& op
                                   : m_->jnt_range[2 * ra.finger_joint.front() + 1];
         const double from = gripper_ctrl(a);
         const double to = s.command == GripperCommand::Close ? lo : std::clamp(s.opening.value_or(hi), lo, hi);
+        if (s.command == GripperCommand::Open && !s.object.empty() && options.release_search > 0)
+          lower_until_contact(a, mj_name2id(m_, mjOBJ_BODY, s.object.c_str()), options, qvel_ref, [&] {
+            ++result.physics_steps;
+            if (obs) obs->on_physics_step(m_, d_, idx);
+          });
         if (options.weld_grasps && s.command == GripperCommand::Open && !s.object.empty())
           switch_weld(a, s.object, false);
         // The fingers travel during the first half of the step and then hold (closing: squeeze).

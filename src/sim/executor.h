@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,6 +31,11 @@ struct ExecutionOptions {
   bool weld_grasps = false;           // attach grasped objects with welds instead of friction
   double settle_time = 1.0;           // seconds simulated after the last step, before the verdict
   bool gravity_compensation = true;   // feed the arms' bias forces (gravity, Coriolis) forward
+  // Before a release (a gripper opening that names its object) the hand lowers the object straight down
+  // until it touches something other than the robot, at most this far (m; 0: release where the plan says),
+  // at release_speed (m/s): a part held a little higher in the fingers than planned is set down, not dropped.
+  double release_search = 0.01;
+  double release_speed = 0.02;
   ExecutionObserver* observer = nullptr;
 };
 
@@ -76,6 +82,12 @@ class Executor {
   void set_gripper_ctrl(int arm, double opening);
   double gripper_ctrl(int arm) const;
   void switch_weld(int arm, const std::string& object, bool on);
+  // The object touches a body that is not the robot's.
+  bool rests_on_something(int body) const;
+  // Moves the arm's TCP straight down (orientation kept) until `body` rests on something or `depth` is done;
+  // returns the distance lowered (m).
+  double lower_until_contact(int arm, int body, const ExecutionOptions& options, std::vector<double>& qvel_ref,
+                             const std::function<void()>& after_step);
 
   mjModel* m_;
   mjData* d_;

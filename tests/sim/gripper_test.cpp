@@ -83,3 +83,50 @@ TEST(Gripper, ClosingCentresAnOffCentreBox) {
 
 }  // namespace
 }  // namespace htamp::sim
+
+namespace htamp::sim {
+namespace {
+
+// The TCP's and the object's heights (m) at the end of every plan step.
+struct HeightProbe : ExecutionObserver {
+  int tcp_site = -1, body = -1;
+  std::vector<double> tcp_z, object_z;
+  void on_step_end(const mjModel*, mjData* d, int, const std::string&) override {
+    tcp_z.push_back(d->site_xpos[3 * tcp_site + 2]);
+    object_z.push_back(d->xpos[3 * body + 2]);
+  }
+};
+
+HeightProbe run_with_release_search(double search) {
+  const PickPlaceScene s = make_pick_place_scene(1);
+  PickPlaceOptions o;
+  o.seed = 1;
+  o.place_clearance = 0.008;  // planned to let go 8 mm above the table
+  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot_model(), o);
+  EXPECT_TRUE(script.ok) << script.message;
+  RunOptions ro;
+  ro.execution.release_search = search;
+  PlanRunner runner(s.problem, ro);
+  HeightProbe probe;
+  probe.tcp_site = mj_name2id(runner.model(), mjOBJ_SITE, "tcp_r");
+  probe.body = mj_name2id(runner.model(), mjOBJ_BODY, s.object.c_str());
+  runner.run(script.plan, "release-test", &probe);
+  return probe;
+}
+
+// Step 6 ends the descent with the box held above the table; step 7 opens the fingers (the release).
+TEST(Gripper, ReleaseLowersThePartUntilItRests) {
+  const double top = scene::Table{}.top_z, half_height = 0.035;
+  const HeightProbe searched = run_with_release_search(0.01);
+  const HeightProbe planned = run_with_release_search(0.0);
+  ASSERT_EQ(searched.tcp_z.size(), 11u);
+  ASSERT_EQ(planned.tcp_z.size(), 11u);
+  EXPECT_GT(searched.object_z[6] - half_height - top, 0.005) << "the box should hang above the table";
+  // With the search the hand comes down before letting go; without it, it opens where the plan says.
+  EXPECT_GT(searched.tcp_z[6] - searched.tcp_z[7], 0.004);
+  EXPECT_LT(std::abs(planned.tcp_z[6] - planned.tcp_z[7]), 0.001);
+  EXPECT_NEAR(searched.object_z[7] - half_height, top, 0.001);
+}
+
+}  // namespace
+}  // namespace htamp::sim
