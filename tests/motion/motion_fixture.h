@@ -60,6 +60,10 @@ class MotionTest : public ::testing::Test {
     q.start = *a;
     q.goal = *b;
     q.seed = seed;
+    // Bounded by work, not the clock, so the answer does not depend on the machine's load (time only as a
+    // far-off safety valve).
+    q.iteration_budget = 20000;
+    q.time_budget = 60;
     return true;
   }
   // Every segment of the path valid when checked much more finely than the planner did.

@@ -20,7 +20,7 @@ TEST_F(PlannerSweep, FortyQueriesPerArm) {
       expect_valid_finely(w, q, plan.path);
     }
   EXPECT_GE(run, 60);
-  EXPECT_GE(solved, run - 2);  // a query or two may be genuinely hard within 1 s
+  EXPECT_GE(solved, run - 2);  // a query or two may be genuinely hard within the iteration budget
 }
 
 }  // namespace
