@@ -2,7 +2,11 @@
 // time breakdown; --out writes the hybrid plan (htamp-plan v1), --execute runs it in MuJoCo and prints
 // the physics verdict. Exit codes (command.h): 0 solved (and, with --execute, the goal holds in physics),
 // 1 no plan (or the goal failed in physics), 2 bad input, 3 time-out.
+// `htamp bench pick-query`: the cost of the reasoning's pick queries on a cluttered table.
+#include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 
@@ -11,6 +15,8 @@
 #include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
 #include "motion/ompl_logging.h"
+#include "reasoning/reasoner.h"
+#include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "sim/plan_json.h"
 #include "sim/plan_runner.h"
@@ -18,7 +24,86 @@
 
 namespace htamp::cli {
 
+namespace {
+
+// Every (arm, object, candidate grasp) pick query of a generated cluttered table, three times: cold (IK
+// skeletons and contacts), again in the same world (answers cached), and in worlds where one other object
+// is lifted away (a new world: skeletons reused; answers reused unless that object is near the grasp).
+struct BenchPickArgs {
+  int objects = 25;
+  uint64_t seed = 1;
+  std::string out;
+};
+
+void run_bench_pick_query(const BenchPickArgs& a, CommandContext& ctx) {
+  using Clock = std::chrono::steady_clock;
+  scene::ClutterParams params;
+  params.objects = a.objects;
+  params.seed = a.seed;
+  const scene::Problem problem = scene::generate_clutter(params).problem;
+  const auto robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+  reasoning::Reasoner reasoner(problem, robot, reasoning::MotionParams{}, a.seed);
+  const reasoning::WorldView w0 = reasoning::initial_world(problem);
+  const int n = static_cast<int>(problem.movable.size());
+  struct Pass {
+    long queries = 0, computed = 0, skeletons = 0, free = 0;
+    double seconds = 0;
+  };
+  auto run = [&](const reasoning::WorldView& w, int skip, Pass& pass) {
+    const reasoning::ReasonerStats before = reasoner.stats();
+    const auto t0 = Clock::now();
+    for (int o = 0; o < n; ++o) {
+      if (o == skip) continue;
+      for (geometry::Arm arm : {geometry::Arm::Left, geometry::Arm::Right})
+        for (int g : reasoning::candidate_grasps(arm, w.poses[o], reasoner.grasps(o), reasoner.params().max_grasps)) {
+          ++pass.queries;
+          pass.free += reasoner.pick(w, arm, o, w.poses[o], g).free() ? 1 : 0;
+        }
+    }
+    pass.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    pass.computed += reasoner.stats().pick_queries - before.pick_queries;
+    pass.skeletons += reasoner.stats().pick_skeletons - before.pick_skeletons;
+  };
+  Pass cold, same, moved;
+  run(w0, -1, cold);
+  run(w0, -1, same);
+  for (int k = 0; k < n; k += std::max(1, n / 5)) {  // five worlds, each with one object taken away
+    reasoning::WorldView w = w0;
+    w.present[k] = false;
+    run(w, k, moved);
+  }
+  std::ostringstream out;
+  out << "htamp bench pick-query --objects " << a.objects << " --seed " << a.seed << "\n"
+      << "scene: " << n << " movable objects; Release build, one thread, wall clock (shared machine)\n";
+  auto line = [&](const char* name, const Pass& p) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%-26s %6ld queries, %6ld computed (%5ld IK skeletons), %5ld free; %8.3f ms per query\n",
+                  name, p.queries, p.computed, p.skeletons, p.free, 1e3 * p.seconds / std::max(1L, p.queries));
+    out << buf;
+  };
+  line("cold (initial world)", cold);
+  line("same world again", same);
+  line("one object taken away x5", moved);
+  std::cout << out.str();
+  if (!a.out.empty()) {
+    std::ofstream f(a.out);
+    if (!f) throw InputError(SourceLocation{a.out}, "cannot write the benchmark report");
+    f << out.str();
+  }
+  ctx.exit_code = kOk;
+}
+
+}  // namespace
+
 void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
+  {
+    auto b = std::make_shared<BenchPickArgs>();
+    CLI::App* c = bench_command(app)->add_subcommand("pick-query", "cost of the reasoning's pick queries on a cluttered table");
+    c->add_option("--objects,-n", b->objects, "N objects around the target (default 25)")->check(CLI::Range(1, 60));
+    c->add_option("--seed,-s", b->seed, "scene and reasoner seed (default 1)");
+    c->add_option("--out,-o", b->out, "also write the report here");
+    c->callback([b, &ctx] { run_bench_pick_query(*b, ctx); });
+  }
   struct Args {
     std::string problem, out;
     uint64_t seed = 1;
@@ -26,6 +111,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     int trials = 5;
     bool execute = false;
     bool weld = false;
+    double clearance = reasoning::MotionParams{}.clearance;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem with HTAMP (task and motion), optionally run it in MuJoCo");
@@ -36,6 +122,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--out,-o", args->out, "write the hybrid plan (JSON) here");
   cmd->add_flag("--execute", args->execute, "run the plan in MuJoCo and print the physics verdict");
   cmd->add_flag("--weld", args->weld, "with --execute: attach grasped objects by welds (diagnosis)");
+  cmd->add_option("--clearance", args->clearance, "m the hand keeps from movable objects on straight motions (default 0.004)")
+      ->check(CLI::Range(0.0, 0.02));
   cmd->callback([args, &ctx] {
     motion::quiet_ompl_logging();
     const scene::Problem problem = scene::load_problem_file(args->problem);
@@ -44,6 +132,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     o.seed = args->seed;
     o.timeout = args->timeout;
     o.max_trials = args->trials;
+    o.motion.clearance = args->clearance;
     const tamp::HtampResult r = tamp::solve_htamp(problem, robot, o);
     std::printf("status: %s\n", tamp::status_name(r.status));
     if (!r.message.empty()) std::printf("message: %s\n", r.message.c_str());
@@ -53,6 +142,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
                 r.cache_hits, r.cache_misses);
     std::printf("time: total %.3f s = grounding %.3f + task search %.3f + geometric reasoning %.3f + motion planning %.3f\n",
                 r.times.total, r.times.grounding, r.times.task, r.times.reasoning, r.times.motion);
+    std::printf("counters: heuristic evaluations %ld, motion-planner calls %ld, learned facts %ld (%ld kept as lemmas)\n",
+                r.evaluated, r.motion_queries, r.learned_facts, r.lemmas);
     if (r.status != tamp::HtampResult::Status::Solved) {
       ctx.exit_code = r.status == tamp::HtampResult::Status::Timeout ? kTimeout : kNegative;
       return;

@@ -125,6 +125,10 @@ struct ObjectEntry {
   Pose tcp_T_object = Pose::Identity();  // while held
   int env_slot = -1;                     // index into the free-object arrays while not held
   Body body;
+  // Movable objects with CollisionWorldOptions::robot_clearance: the body grown by it, what robot links
+  // are checked against while the object is free (placed only then).
+  Body robot_body;
+  const Body& against_robot() const { return robot_body.shapes.empty() ? body : robot_body; }
 };
 
 // Collects what a query finds and says when it may stop.
@@ -271,6 +275,7 @@ struct CollisionWorld::Impl {
 
   void env_insert(ObjectId id) {
     ObjectEntry& o = objects[id];
+    if (!o.robot_body.shapes.empty()) o.robot_body.place(o.pose);
     o.env_slot = static_cast<int>(env_ids.size());
     env_ids.push_back(id);
     env_boxes.push_back(o.body.box);
@@ -304,8 +309,8 @@ struct CollisionWorld::Impl {
     for (int index : arm_entries[arm]) arm_box.merge(links[index].body.box);
     if (with_held)
       for (ObjectId id : held[arm]) arm_box.merge(objects[id].body.box);
-    arm_box.lo.array() -= margin;
-    arm_box.hi.array() += margin;
+    arm_box.lo.array() -= margin + options.robot_clearance;
+    arm_box.hi.array() += margin + options.robot_clearance;
     for (size_t k = 0; k < env_ids.size(); ++k) {
       if (!env_boxes[k].overlaps(arm_box)) continue;
       const ObjectId id = env_ids[k];
@@ -313,7 +318,7 @@ struct CollisionWorld::Impl {
       const ObjectEntry& o = objects[id];
       bool hit = false;
       for (int index : arm_entries[arm])
-        if (bodies_within(links[index].body, o.body, margin)) {
+        if (bodies_within(links[index].body, o.against_robot(), margin)) {
           hit = true;
           break;
         }
@@ -510,6 +515,8 @@ ObjectId CollisionWorld::add_object(const std::string& name, ObjectKind kind,
   o.pose = world_T_object;
   o.body = make_body(shapes, kind == ObjectKind::Movable ? -impl_->options.object_shrink : 0.0);
   o.body.place(world_T_object);
+  if (kind == ObjectKind::Movable && impl_->options.robot_clearance > 0)
+    o.robot_body = make_body(shapes, impl_->options.robot_clearance - impl_->options.object_shrink);
   impl_->by_name.emplace(name, id);
   impl_->env_insert(id);
   return id;
@@ -530,10 +537,12 @@ void CollisionWorld::set_object_pose(ObjectId id, const Pose& world_T_object) {
   ObjectEntry& o = impl_->object(id);
   o.pose = world_T_object;
   o.body.place(world_T_object);
-  if (o.holder >= 0)
+  if (o.holder >= 0) {
     o.tcp_T_object = impl_->tcp(o.holder).inverse() * world_T_object;
-  else
+  } else {
+    if (!o.robot_body.shapes.empty()) o.robot_body.place(world_T_object);
     impl_->env_boxes[o.env_slot] = o.body.box;
+  }
 }
 
 Pose CollisionWorld::object_pose(ObjectId id) const { return impl_->object(id).pose; }
@@ -621,6 +630,12 @@ CollisionReport CollisionWorld::check_object_at(ObjectId id, const Pose& world_T
 
 double CollisionWorld::min_distance(const RobotQuery& query, double max_distance) const {
   return impl_->min_distance(query, max_distance);
+}
+
+std::vector<Aabb> CollisionWorld::arm_link_boxes(Arm arm) const {
+  std::vector<Aabb> out;
+  for (int index : impl_->arm_entries[geometry::arm_index(arm)]) out.push_back(impl_->links[index].body.box);
+  return out;
 }
 
 std::vector<std::string> CollisionWorld::names(const CollisionReport& report) const {

@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "collision/aabb.h"
 #include "collision/allowed_collisions.h"
 #include "collision/collision_report.h"
 #include "geometry/robot_model.h"
@@ -30,6 +31,10 @@ struct CollisionWorldOptions {
   // Movable objects are shrunk by this much on every face, so that an object resting on a surface, or two
   // objects placed side by side touching, are not in collision (FCL reports exact touching erratically).
   double object_shrink = 0.001;
+  // Robot links stay this far from free movable objects: arm queries check them against each such object
+  // grown by this much (after the shrink). Held objects, obstacles and the robot itself are unaffected.
+  // A clearance for straight tool motions near neighbours (HTAMP's reasoning scene).
+  double robot_clearance = 0.0;
   // Allowed robot link pairs; null means computed from the model (compute_allowed_collisions with this
   // padding; about a tenth of a second). Share one matrix between worlds of the same model and padding.
   std::shared_ptr<const AllowedCollisions> allowed;
@@ -127,6 +132,9 @@ class CollisionWorld {
   // arm and against the body are not measured. Capped at max_distance (returned when nothing is closer); 0
   // when touching. Uses fcl::distance on pairs whose boxes are closer than the best so far.
   double min_distance(const RobotQuery& query, double max_distance = 0.1) const;
+  // The world boxes of one arm's links (gripper and fingers included) at the current state: what a query's
+  // broad phase sees, for callers that precompute which objects a posture could touch.
+  std::vector<Aabb> arm_link_boxes(geometry::Arm arm) const;
 
   // Names for HTAMP's feedback: colliding movable objects first, then obstacles (ascending ids within each).
   std::vector<std::string> names(const CollisionReport& report) const;

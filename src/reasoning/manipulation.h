@@ -22,6 +22,24 @@ struct PlaceMotion {
   bool free() const { return kinematic && contacts.free(); }
 };
 
+// As for picks: the IK part of a place (postures above the placement, the descent and the retreat as IK
+// chains), which no other movable object changes, and what it touches in the scene's world.
+struct PlacePosture {
+  TcpLine descend;  // above .. placed
+  TcpLine retreat;  // placed .. backed off (computed when descend is kinematic)
+};
+struct PlaceSkeleton {
+  std::vector<PlacePosture> postures;
+  bool slide_in = false;
+  std::vector<collision::Aabb> sweep;  // as PickSkeleton::sweep
+};
+PlaceSkeleton place_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& scene,
+                             const scene::MovableObject& object, const Pose& world_T_place, const scene::Grasp& grasp,
+                             const MotionParams& params, const ArmConfig& preferred, uint64_t seed, bool slide_in);
+PlaceMotion place_contacts(const PlaceSkeleton& skeleton, Arm arm, scene::CollisionScene& scene,
+                           const scene::MovableObject& object, const Pose& world_T_place, const scene::Grasp& grasp,
+                           const MotionParams& params);
+
 // The scene holds the query's world; the object itself is moved to the placement for the query (and put
 // back). `preferred`: the posture IK starts from (e.g. the end of the lift). `slide_in` (a placement under a
 // ceiling, reasoning/shelf_entry.h): a side grasp comes in horizontally along its approach, `lift` back

@@ -5,6 +5,7 @@
 
 #include "geometry/yumi_constants.h"
 #include "reasoning/tcp_line.h"
+#include "scene/overlap.h"
 
 namespace htamp::reasoning {
 
@@ -103,7 +104,13 @@ PickSkeleton pick_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& 
     const TcpLineRequest a = back_out_request(arm, world_T_object, grasp, params, q, object.name, seed);
     p.back_out = tcp_chain(ik, a);
     if (p.back_out.kinematic) p.lift = tcp_chain(ik, lift_request(a, params, grasp, seed));
+    add_line_boxes(scene, arm, p.back_out.path, approach_opening(grasp, params), params.sweep_margin, out.sweep);
+    add_line_boxes(scene, arm, p.lift.path, 0.5 * grasp.width, params.sweep_margin, out.sweep);
     out.postures.push_back(std::move(p));
+  }
+  if (!out.postures.empty()) {
+    // The object itself on its way up.
+    add_object_sweep(object, world_T_object, Eigen::Vector3d(0, 0, params.lift), params.sweep_margin, out.sweep);
   }
   scene.world.set_robot_state(saved);
   return out;
@@ -131,6 +138,55 @@ PickMotion pick_motion(const geometry::IkSolver& ik, scene::CollisionScene& scen
                        uint64_t seed) {
   const PickSkeleton skeleton = pick_skeleton(ik, scene, object, world_T_object, grasp, params, seed);
   return pick_contacts(skeleton, ik.kinematics().arm(), scene, object, world_T_object, grasp, params);
+}
+
+collision::Aabb object_box(const scene::MovableObject& object, const Pose& world_T_object) {
+  const scene::UprightSolid s = scene::solid_at(object, world_T_object);
+  Eigen::Vector2d half;
+  if (s.disc) {
+    half = Eigen::Vector2d::Constant(s.radius);
+  } else {
+    const double c = std::abs(std::cos(s.yaw)), n = std::abs(std::sin(s.yaw));
+    half = Eigen::Vector2d(c * s.half.x() + n * s.half.y(), n * s.half.x() + c * s.half.y());
+  }
+  collision::Aabb b;
+  b.lo << s.center - half, s.z_min;
+  b.hi << s.center + half, s.z_max;
+  return b;
+}
+
+void add_object_sweep(const scene::MovableObject& object, const Pose& world_T_object, const Eigen::Vector3d& shift,
+                      double margin, std::vector<collision::Aabb>& sweep) {
+  collision::Aabb b = object_box(object, world_T_object);
+  Pose moved = world_T_object;
+  moved.translation() += shift;
+  b.merge(object_box(object, moved));
+  b.lo.array() -= margin;
+  b.hi.array() += margin;
+  sweep.push_back(b);
+}
+
+bool sweep_meets(const std::vector<collision::Aabb>& sweep, const collision::Aabb& box) {
+  for (const collision::Aabb& b : sweep)
+    if (b.overlaps(box)) return true;
+  return false;
+}
+
+void add_line_boxes(scene::CollisionScene& scene, Arm arm, const std::vector<ArmConfig>& path, double opening,
+                    double margin, std::vector<collision::Aabb>& sweep) {
+  std::vector<collision::Aabb> per_link;
+  for (const ArmConfig& q : path) {
+    scene.world.set_arm(arm, q, opening);
+    const std::vector<collision::Aabb> boxes = scene.world.arm_link_boxes(arm);
+    if (per_link.empty()) per_link.resize(boxes.size());
+    for (size_t k = 0; k < boxes.size(); ++k) per_link[k].merge(boxes[k]);
+  }
+  for (collision::Aabb& b : per_link) {
+    if (b.empty()) continue;
+    b.lo.array() -= margin;
+    b.hi.array() += margin;
+    sweep.push_back(b);
+  }
 }
 
 Eigen::Vector2d shoulder_xy(Arm arm) { return Eigen::Vector2d(0.12, arm == Arm::Left ? 0.125 : -0.125); }

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "collision/aabb.h"
 #include "geometry/ik.h"
 #include "reasoning/contacts.h"
 #include "reasoning/tcp_line.h"
@@ -20,13 +21,20 @@ struct MotionParams {
   int ik_attempts = 40;   // restarts for the grasp / pre-place IK
   int ik_postures = 2;    // distinct IK postures tried per pose
   int max_grasps = 20;    // grasps considered per object (the paper's 20 pre-grasp poses)
-  // Movable objects are shrunk by this much on every face in the reasoning and motion scenes: the hand
-  // may graze a neighbour by this much (the physics then nudges it by millimetres, well under what counts
-  // as disturbing it).
-  double object_shrink = 0.005;
+  // Every straight line (approach, lift, descent, retreat) and every grasp or place posture keeps the
+  // robot this far (m, less object_shrink: 3 mm) from movable objects other than the one handled
+  // (CollisionWorldOptions::robot_clearance). A hand that grazed a neighbour within the former 5 mm
+  // object shrink tipped it in physics.
+  double clearance = 0.004;
+  // Movable objects shrink by this much in the reasoning scene so that touching pairs (an object on the
+  // table, two objects side by side) do not count as collisions.
+  double object_shrink = 0.001;
   // Objects farther than this (m, in x-y) from the object a pick or place query is about do not enter
   // its cache key: moving them does not invalidate the answer.
   double locality_radius = 0.35;
+  // Pick answers depend on the movable objects whose boxes come within this (m) of a pick skeleton's
+  // swept link boxes (PickSkeleton::sweep).
+  double sweep_margin = 0.01;
   double finger_slack = 0.002;  // m per finger beyond half the object's width while approaching
   // m per finger beyond half the object's width when letting go: a friction grasp holds the object a few
   // millimetres off the hand's centre, and a finger still touching it drags it along the retreat.
@@ -62,7 +70,20 @@ struct PickPosture {
 };
 struct PickSkeleton {
   std::vector<PickPosture> postures;
+  // Where the postures' arm (per link, per line) and the lifted object go, grown by the sweep margin: only
+  // movable objects whose boxes meet one of these can touch them (Reasoner::pick keys its answers by them).
+  std::vector<collision::Aabb> sweep;
 };
+// The boxes of the arm's links at every waypoint of a line, merged per link and grown by `margin`, into
+// `sweep` (the scene's arm is moved).
+void add_line_boxes(scene::CollisionScene& scene, Arm arm, const std::vector<ArmConfig>& path, double opening,
+                    double margin, std::vector<collision::Aabb>& sweep);
+// The world box of a movable object standing at world_T_object (full size).
+collision::Aabb object_box(const scene::MovableObject& object, const Pose& world_T_object);
+// The box of the object moved straight by `shift` from world_T_object (lifted, lowered), grown by margin.
+void add_object_sweep(const scene::MovableObject& object, const Pose& world_T_object, const Eigen::Vector3d& shift,
+                      double margin, std::vector<collision::Aabb>& sweep);
+bool sweep_meets(const std::vector<collision::Aabb>& sweep, const collision::Aabb& box);
 PickSkeleton pick_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
                            const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
                            uint64_t seed);

@@ -26,12 +26,18 @@ collision::CollisionWorldOptions shrunk(double object_shrink) {
   return o;
 }
 
+collision::CollisionWorldOptions reasoning_world(const MotionParams& params) {
+  collision::CollisionWorldOptions o = shrunk(params.object_shrink);
+  o.robot_clearance = params.clearance;
+  return o;
+}
+
 Reasoner::Reasoner(const scene::Problem& problem, const geometry::RobotModel& robot, const MotionParams& params,
                    uint64_t seed)
     : problem_(problem),
       params_(params),
       seed_(seed),
-      scene_(scene::make_collision_scene(robot, problem, shrunk(params.object_shrink))),
+      scene_(scene::make_collision_scene(robot, problem, reasoning_world(params))),
       ik_{geometry::IkSolver(robot, Arm::Left), geometry::IkSolver(robot, Arm::Right)} {
   for (const scene::MovableObject& m : problem.movable) grasps_.push_back(scene::object_grasps(problem, m));
 }
@@ -70,23 +76,54 @@ const Answer& Reasoner::cached(std::map<QueryKey, Answer>& answers, const QueryK
   return answers.emplace(key, compute()).first->second;
 }
 
+const PickSkeleton& Reasoner::skeleton(Arm arm, int object, const Pose& at, int grasp) {
+  // The IK part depends on the object's pose and the grasp alone: computed with the other arm at home (a
+  // posture that meets the other arm elsewhere shows as a hard contact in pick_contacts).
+  const QueryKey sk{0, geometry::arm_index(arm), object, grasp,
+                    WorldView{}.query_key(object, at, arm, [](int, const Pose&) { return false; }, false)};
+  auto it = skeletons_.find(sk);
+  if (it != skeletons_.end()) return it->second;
+  Stopwatch sw(stats_.seconds), part(stats_.reachability_seconds);
+  ++stats_.pick_skeletons;
+  const geometry::RobotState saved = scene_.world.robot_state();
+  const Arm other = geometry::other_arm(arm);
+  scene_.world.set_arm(other, home_config(other));
+  PickSkeleton s = pick_skeleton(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
+                                 seed_ ^ sk.seed());
+  scene_.world.set_robot_state(saved);
+  return skeletons_.emplace(sk, std::move(s)).first->second;
+}
+
 const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
-  const QueryKey key{0, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
+  const PickSkeleton& sk = skeleton(arm, object, at, grasp);
+  // The answer depends on the objects the skeleton's sweep meets and the other arm, nothing else.
+  const uint64_t world = w0.query_key(object, at, arm, [&](int o, const Pose& p) {
+    return sweep_meets(sk.sweep, object_box(problem_.movable[o], p));
+  });
+  const QueryKey key{0, geometry::arm_index(arm), object, grasp, world};
   return cached(cache_.picks, key, stats_.pick_queries, stats_.reachability_seconds, w0, arm, object, at, [&] {
-    const QueryKey sk{0, key.arm, object, grasp, w0.local_key(object, at, arm, -1.0)};
-    auto it = skeletons_.find(sk);
-    if (it == skeletons_.end() && ++stats_.pick_skeletons)
-      it = skeletons_.emplace(sk, pick_skeleton(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp],
-                                                params_, seed_ ^ sk.seed())).first;
-    return pick_contacts(it->second, arm, scene_, problem_.movable[object], at, grasps_[object][grasp], params_);
+    return pick_contacts(sk, arm, scene_, problem_.movable[object], at, grasps_[object][grasp], params_);
   });
 }
 
 const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, const Pose& at, int grasp) {
-  const QueryKey key{1, geometry::arm_index(arm), object, grasp, w0.local_key(object, at, arm, params_.locality_radius)};
+  const QueryKey sk{1, geometry::arm_index(arm), object, grasp,
+                    WorldView{}.query_key(object, at, arm, [](int, const Pose&) { return false; }, false)};
+  auto it = place_skeletons_.find(sk);
+  if (it == place_skeletons_.end()) {
+    Stopwatch sw(stats_.seconds), part(stats_.manipulation_seconds);
+    ++stats_.place_skeletons;
+    it = place_skeletons_.emplace(sk, place_skeleton(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp],
+                                                     params_, home_config(arm), seed_ ^ sk.seed(),
+                                                     under_ceiling(problem_, problem_.movable[object], at))).first;
+  }
+  const PlaceSkeleton& skeleton = it->second;
+  const uint64_t world = w0.query_key(object, at, arm, [&](int o, const Pose& p) {
+    return sweep_meets(skeleton.sweep, object_box(problem_.movable[o], p));
+  });
+  const QueryKey key{1, geometry::arm_index(arm), object, grasp, world};
   return cached(cache_.places, key, stats_.place_queries, stats_.manipulation_seconds, w0, arm, object, at, [&] {
-    return place_motion(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp], params_,
-                        home_config(arm), seed_ ^ key.seed(), under_ceiling(problem_, problem_.movable[object], at));
+    return place_contacts(skeleton, arm, scene_, problem_.movable[object], at, grasps_[object][grasp], params_);
   });
 }
 

@@ -28,13 +28,16 @@ struct ReachAnswer {
 };
 
 struct ReasonerStats {
-  long pick_queries = 0, place_queries = 0, placements = 0, pick_skeletons = 0;
+  long pick_queries = 0, place_queries = 0, placements = 0, pick_skeletons = 0, place_skeletons = 0;
   double seconds = 0;  // all reasoning: the sum of the three below (clock, s)
   double reachability_seconds = 0, spatial_seconds = 0, manipulation_seconds = 0;  // picks / placements / places
 };
 
 // Collision-world options with movable objects shrunk by `object_shrink` (MotionParams::object_shrink).
 collision::CollisionWorldOptions shrunk(double object_shrink);
+// The reasoning scene's options: objects shrunk by params.object_shrink, the robot kept params.clearance
+// from them.
+collision::CollisionWorldOptions reasoning_world(const MotionParams& params);
 
 class Reasoner {
  public:
@@ -81,6 +84,8 @@ class Reasoner {
 
  private:
   void use_world(const WorldView& w);
+  // The pick skeleton of (arm, object at `at`, grasp), computed once per solve.
+  const PickSkeleton& skeleton(Arm arm, int object, const Pose& at, int grasp);
   // The answer cached under `key`, or on a miss `compute()` in the query's world (w0 with the object at
   // `at` and the arm at home), stored.
   template <class Answer, class Compute>
@@ -113,9 +118,9 @@ class Reasoner {
   Blocked best_blocked(DepthSearch& ds, Arm arm, int object, const std::set<int>& fixed);
 
   // Pick skeletons (the IK part of a pick, which the other movable objects do not change), keyed by the
-  // arm, object, grasp, the object's pose and the other arm: a pick query in a new world only checks
-  // contacts.
+  // arm, object, grasp and the object's pose: a pick query in a new world only checks contacts.
   std::map<QueryKey, PickSkeleton> skeletons_;
+  std::map<QueryKey, PlaceSkeleton> place_skeletons_;  // the same for places
   std::vector<std::array<bool, 2>> arm_reach_;
   uint64_t applied_ = 0;
   bool any_applied_ = false;

@@ -30,8 +30,15 @@ uint64_t WorldView::key() const {
 }
 
 uint64_t WorldView::local_key(int object, const Pose& at, Arm arm, double radius) const {
-  uint64_t h = 0x2f6b1d3c8e9a4057ull ^ static_cast<uint64_t>(object);
   const Eigen::Vector2d c = at.translation().head<2>();
+  return query_key(object, at, arm, [&](int, const Pose& p) {
+    return radius >= 0 && (p.translation().head<2>() - c).squaredNorm() <= radius * radius;
+  });
+}
+
+uint64_t WorldView::query_key(int object, const Pose& at, Arm arm, const std::function<bool(int, const Pose&)>& counts,
+                              bool with_other_arm) const {
+  uint64_t h = 0x2f6b1d3c8e9a4057ull ^ static_cast<uint64_t>(object);
   auto add_pose = [&](const Pose& p) {
     const Eigen::Vector3d t = p.translation();
     for (int k = 0; k < 3; ++k) h = mix(h, q(t[k], 1e-4));
@@ -39,11 +46,11 @@ uint64_t WorldView::local_key(int object, const Pose& at, Arm arm, double radius
   };
   add_pose(at);
   for (size_t i = 0; i < poses.size(); ++i) {
-    if (static_cast<int>(i) == object || !present[i]) continue;
-    if (radius < 0 || (poses[i].translation().head<2>() - c).squaredNorm() > radius * radius) continue;
+    if (static_cast<int>(i) == object || !present[i] || !counts(static_cast<int>(i), poses[i])) continue;
     h = mix(h, static_cast<int64_t>(i));
     add_pose(poses[i]);
   }
+  if (!with_other_arm) return h;
   const ArmConfig& other = this->arm[geometry::arm_index(geometry::other_arm(arm))];
   for (int k = 0; k < geometry::kArmDof; ++k) h = mix(h, q(other[k], 1e-4));
   return h;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "geometry/types.h"
@@ -27,6 +28,10 @@ struct WorldView {
   // within `radius` (m, in x-y) of it, the object itself at `at`, and the other arm (the querying arm
   // starts from home in every query). The cache's key. radius < 0: no other object.
   uint64_t local_key(int object, const Pose& at, Arm arm, double radius) const;
+  // The same with the other objects that count chosen by `counts` (index, pose); with_other_arm false
+  // leaves the other arm out.
+  uint64_t query_key(int object, const Pose& at, Arm arm, const std::function<bool(int, const Pose&)>& counts,
+                     bool with_other_arm = true) const;
 };
 
 // The problem's start: objects where they stand, arms at the problem's start.

@@ -25,7 +25,7 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
   for (int attempt = 0; attempt < sp.attempts; ++attempt) {
     const uint64_t seed = (static_cast<uint64_t>(object) << 40) ^ (static_cast<uint64_t>(slot) << 32) ^
                           (round << 16) ^ (static_cast<uint64_t>(arm) << 8) ^ static_cast<uint64_t>(attempt);
-    reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed);
+    reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed, &world);
     // The grasp is given (the object is in the hand): the first tries stay near where it was picked, where
     // the same hand orientation is known to be reachable.
     if (held_grasp && attempt < sp.attempts / 2 && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away) {
@@ -59,6 +59,21 @@ GeometricChecker::GeometricChecker(HtampContext& context) : ctx_(context) {
 
 task::RelaxedPlanCheck GeometricChecker::check(const task::State& s, const task::Evaluation& relaxed) {
   ++stats_.checks;
+  if (ctx_.lemmas) {
+    const WorldView w = ctx_.world_of(s, ctx_.geometry.decode(s));
+    placement_ = LemmaStore::placement_key(w);
+    // Learned with an arm away from home, a blocked grasp may be the other arm's doing: not kept.
+    keep_ = w.arm[0].isApprox(reasoning::home_config(Arm::Left), 1e-9) &&
+            w.arm[1].isApprox(reasoning::home_config(Arm::Right), 1e-9);
+    task::RelaxedPlanCheck known;
+    for (task::FactId f : ctx_.lemmas->facts(placement_))
+      if (!s.test(f)) known.facts_to_add.push_back(f);
+    if (!known.facts_to_add.empty()) {
+      known.accepted = false;
+      ++stats_.recalled;
+      return known;
+    }
+  }
   for (int pass = 0;; ++pass) {
     bool resampled = false;
     task::RelaxedPlanCheck out = check_once(s, relaxed, pass < kResamplePasses, resampled);
@@ -81,6 +96,9 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
     if (std::getenv("HTAMP_DEBUG"))
       for (task::FactId f : out.facts_to_add) std::fprintf(stderr, "  learn %s\n", g.task().fact_name(f).c_str());
     if (out.facts_to_add.empty()) return false;
+    stats_.facts += static_cast<long>(out.facts_to_add.size());
+    if (ctx_.lemmas && keep_ && &counter == &stats_.iscrit)
+      for (task::FactId f : out.facts_to_add) ctx_.lemmas->learn(placement_, f);
     out.accepted = false;
     ++stats_.rejections;
     ++counter;

@@ -15,6 +15,8 @@ namespace htamp::tamp {
 
 struct CheckerStats {
   long checks = 0, rejections = 0, iscrit = 0, unreach = 0, infeas = 0;
+  long recalled = 0;  // rejections answered from the lemma store (no geometry asked)
+  long facts = 0;     // facts learned from geometry (isCrit, UnReach, Infeas)
 };
 
 class GeometricChecker : public task::RelaxedPlanChecker {
@@ -30,6 +32,8 @@ class GeometricChecker : public task::RelaxedPlanChecker {
 
   HtampContext& ctx_;
   CheckerStats stats_;
+  uint64_t placement_ = 0;  // LemmaStore::placement_key of the state being checked
+  bool keep_ = false;       // its isCrit facts go to the lemma store
   std::set<int> goal_objects_;  // objects the goal holds
 };
 

@@ -76,6 +76,11 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   result.facts = task.num_facts();
   result.actions = task.num_actions();
 
+  // One reasoner for the whole solve: its answers and pick skeletons depend on geometry alone (not on the
+  // trial), so every trial reuses what the earlier ones computed.
+  reasoning::Reasoner reasoner(problem, robot, options.motion, trial_seed(options.seed, 0));
+  reasoner.set_arm_reach(reaches);
+  LemmaStore lemmas;
   for (int trial = 0; trial < options.max_trials; ++trial) {
     if (deadline.expired()) {
       result.status = HtampResult::Status::Timeout;
@@ -83,10 +88,8 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     }
     result.trials = trial + 1;
     const uint64_t seed = trial_seed(options.seed, trial);
-    reasoning::Reasoner reasoner(problem, robot, options.motion, seed);
-    reasoner.set_arm_reach(reaches);
-    SlotTable slots(geometry, problem, options.slots);
-    HtampContext ctx{problem, geometry, reasoner, slots, {}, {}};
+    SlotTable slots(geometry, problem, options.slots, trial == 0 ? 0 : seed);
+    HtampContext ctx{problem, geometry, reasoner, slots, {}, {}, &lemmas};
     GeometricChecker checker(ctx);
     task::FfHeuristic ff(task);
     const int max_updates =
@@ -116,19 +119,15 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.expanded += pr.result.statistics.expanded;
     result.rejected_transitions += pr.result.statistics.rejected_transitions;
     result.heuristic_rejections += checker.stats().rejections;
-    result.cache_hits += reasoner.cache().hits;
-    result.cache_misses += reasoner.cache().misses;
-    result.times.reasoning += reasoner.stats().seconds;
     if (std::getenv("HTAMP_DEBUG"))
       std::fprintf(stderr, "trial %d: reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
                    trial + 1, reasoner.stats().pick_queries, reasoner.stats().pick_skeletons,
                    reasoner.stats().place_queries, reasoner.stats().placements, reasoner.stats().seconds,
                    reasoner.stats().reachability_seconds, reasoner.stats().spatial_seconds,
                    reasoner.stats().manipulation_seconds);
-    result.times.reachability += reasoner.stats().reachability_seconds;
-    result.times.spatial += reasoner.stats().spatial_seconds;
-    result.times.manipulation += reasoner.stats().manipulation_seconds;
     result.times.motion += validator.stats().rrt_seconds;
+    result.motion_queries += validator.stats().rrt_queries;
+    result.learned_facts += checker.stats().facts;
 
     if (pr.result.status == task::SearchStatus::Timeout) {
       result.status = HtampResult::Status::Timeout;
@@ -179,6 +178,13 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.message.clear();
     break;
   }
+  result.lemmas = lemmas.size();
+  result.cache_hits = reasoner.cache().hits;
+  result.cache_misses = reasoner.cache().misses;
+  result.times.reasoning = reasoner.stats().seconds;
+  result.times.reachability = reasoner.stats().reachability_seconds;
+  result.times.spatial = reasoner.stats().spatial_seconds;
+  result.times.manipulation = reasoner.stats().manipulation_seconds;
   result.times.total = since(t0);
   result.times.task = std::max(0.0, result.times.total - result.times.grounding - result.times.reasoning - result.times.motion);
   return result;

@@ -52,6 +52,9 @@ struct HtampResult {
   int trials = 0;
   long evaluated = 0, expanded = 0, rejected_transitions = 0;
   long heuristic_rejections = 0, cache_hits = 0, cache_misses = 0;
+  long motion_queries = 0;  // RRT-Connect queries (cached answers not counted)
+  long learned_facts = 0;   // facts the geometric heuristic learned (isCrit + UnReach + Infeas), all trials
+  long lemmas = 0;          // of those, isCrit facts kept in the lemma store across states and trials
   int facts = 0, actions = 0;
 };
 

@@ -8,8 +8,9 @@
 
 namespace htamp::tamp {
 
-SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params)
-    : geometry_(geometry), problem_(problem), params_(params) {
+SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params,
+                     uint64_t salt)
+    : geometry_(geometry), problem_(problem), params_(params), salt_(salt) {
   for (int o = 0; o < geometry.num_objects(); ++o) {
     poses_.emplace_back(geometry.symbolic().objects[o].slots.size());
     poses_[o][0] = problem.movable[o].pose;
@@ -34,7 +35,8 @@ void SlotTable::assign(int object, int slot, const Pose& pose) {
   poses_[object][slot] = base ? base->inverse() * pose : pose;
 }
 
-reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed) const {
+reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed,
+                                               const WorldView* world) const {
   reasoning::PlacementRequest r;
   const Slot& s = geometry_.symbolic().objects[object].slots[slot];
   r.surface_z = problem_.table.top_z;
@@ -58,11 +60,14 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
   }
   r.gap = params_.gap;
   r.samples = params_.samples;
-  r.seed = seed;
+  r.seed = seed ^ (salt_ * 0xD6E8FEB86659FD93ull);
   for (int o = 0; o < geometry_.num_objects(); ++o) {
     if (o == object) continue;
     for (size_t k = 0; k < poses_[o].size(); ++k) {
       if (!poses_[o][k] || ignores_occupant(geometry_.symbolic(), object, slot, o, static_cast<int>(k))) continue;
+      const bool vacated = world && k == 0 && s.kind == Slot::Kind::Away &&
+                           (!world->present[o] || !world->poses[o].isApprox(*poses_[o][k], 1e-6));
+      if (vacated) continue;
       r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *poses_[o][k])});
     }
   }

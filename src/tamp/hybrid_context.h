@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "reasoning/reasoner.h"
+#include "tamp/lemma_store.h"
 #include "tamp/task_geometry.h"
 
 namespace htamp::tamp {
@@ -37,7 +38,8 @@ struct SlotParams {
 
 class SlotTable {
  public:
-  SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params);
+  // `salt` varies the samples between trials (mixed into every placement request's seed).
+  SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params, uint64_t salt = 0);
   // An OnTop slot's pose follows its bottom object's slot pose (nullopt while that has none).
   std::optional<Pose> pose(int object, int slot) const;
   void assign(int object, int slot, const Pose& pose);
@@ -45,8 +47,11 @@ class SlotTable {
   // How often the slot has been sampled (each sampling round draws other samples).
   int next_round(int object, int slot) { return rounds_[{object, slot}]++; }
   // The spatial-reasoning request for a slot placed by `arm`: its region, and every other object's
-  // slots as occupants (so any two slots of different objects are disjoint: no state can collide).
-  reasoning::PlacementRequest request(int object, int slot, int arm, uint64_t seed) const;
+  // slots as occupants (so any two slots of different objects are disjoint: no state can collide). With
+  // `world`, an away slot may take the initial spot of an object that has left it there: a state in which
+  // that object still stands there finds it in the way of the placement (isCrit: it must leave first).
+  reasoning::PlacementRequest request(int object, int slot, int arm, uint64_t seed,
+                                      const WorldView* world = nullptr) const;
   const SlotParams& params() const { return params_; }
 
  private:
@@ -56,6 +61,7 @@ class SlotTable {
   std::vector<std::vector<std::optional<Pose>>> poses_;
   std::vector<Eigen::Vector2d> keep_out_;
   std::map<std::pair<int, int>, int> rounds_;
+  uint64_t salt_ = 0;
 };
 
 struct HtampContext {
@@ -66,6 +72,7 @@ struct HtampContext {
   std::map<std::vector<uint64_t>, Realized> realized;  // by TaskGeometry::key
   // The grasp the heuristic found good for carrying an object from a slot by an arm: [object][slot][arm].
   std::map<std::array<int, 3>, int> transfer_grasp;
+  LemmaStore* lemmas = nullptr;  // isCrit facts kept across states and trials (none if null)
 
   // The world of a state: its realized one if on the committed path, else from the slots (arms at home).
   WorldView world_of(const task::State& s, const DecodedState& d) const;

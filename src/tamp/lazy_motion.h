@@ -25,7 +25,7 @@ struct MotionSettings {
   // (192 solved queries): median 22 iterations, 99th percentile 5.9k, max 6.9k; the former 0.3 s budget
   // allowed 8-9k iterations on this machine under load.
   unsigned iteration_budget = 8000;
-  double time_budget = 3.0;        // s
+  double time_budget = 30.0;       // s: only a safety valve (a loaded machine reached 3 s before 8000 iterations)
   uint64_t seed = 1;
   double free_joint_speed = 0.8;   // rad/s, free motions
   double slow_joint_speed = 0.35;  // rad/s, approach, lift, descent, retreat

@@ -114,5 +114,72 @@ TEST(Manipulation, TransferGraspWorksAtPickAndPlace) {
   EXPECT_GT(p.retreat.size(), 2u);
 }
 
+TEST(Reachability, PickAnswersDependOnlyOnObjectsNearTheGrasp) {
+  const scene::ClutterScene cs = clutter(15, 1);
+  Reasoner r(cs.problem, yumi(), MotionParams{}, 1);
+  WorldView w = initial_world(cs.problem);
+  const int red = r.object_index(cs.target);
+  const Pose& at = cs.problem.movable[red].pose;
+  const ReachAnswer blocked = r.reach_removable(w, Arm::Right, red, at, {red});
+  ASSERT_FALSE(blocked.ok);
+  ASSERT_GE(blocked.grasp, 0);
+  const PickMotion first = r.pick(w, Arm::Right, red, at, blocked.grasp);
+  // The object farthest from the target goes away: the answer comes from the cache, unchanged.
+  int far = -1;
+  for (int o = 0; o < static_cast<int>(w.poses.size()); ++o)
+    if (o != red && (far < 0 || (w.poses[o].translation() - at.translation()).norm() >
+                                    (w.poses[far].translation() - at.translation()).norm()))
+      far = o;
+  w.present[far] = false;
+  const long misses = r.cache().misses;
+  const PickMotion& again = r.pick(w, Arm::Right, red, at, blocked.grasp);
+  EXPECT_EQ(r.cache().misses, misses);
+  EXPECT_EQ(again.contacts.movable, first.contacts.movable);
+  // A blocker goes away: the query is answered anew (same skeleton, no new IK) without it.
+  const long skeletons = r.stats().pick_skeletons;
+  const std::string gone = *first.contacts.movable.begin();
+  w.present[r.object_index(gone)] = false;
+  const PickMotion& without = r.pick(w, Arm::Right, red, at, blocked.grasp);
+  EXPECT_EQ(r.cache().misses, misses + 1);
+  EXPECT_EQ(r.stats().pick_skeletons, skeletons);
+  EXPECT_EQ(without.contacts.movable.count(gone), 0u);
+}
+
+TEST(Clearance, TheReasoningSceneKeepsTheRobotOffMovableObjects) {
+  // A box near the right gripper at home, `d` from it: within the reasoning scene's clearance it counts as
+  // touched, farther away it does not; the table and the robot are checked as before.
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  scene::Problem p = s.problem;
+  p.movable.erase(std::remove_if(p.movable.begin(), p.movable.end(), [](const scene::MovableObject& m) { return m.name != "a"; }),
+                  p.movable.end());
+  scene::CollisionScene plain = scene::make_collision_scene(yumi(), p, shrunk(0.0));
+  const collision::ObjectId a = plain.id("a");
+  plain.world.set_robot_state(scene::start_state(p));
+  const collision::RobotQuery arm = collision::RobotQuery::only_arm(Arm::Right);
+  Pose far = Pose::Identity();
+  far.translation() = Eigen::Vector3d(5, 5, -5);
+  plain.world.set_object_pose(a, far);
+  const double without = plain.world.min_distance(arm, 0.2);
+  Pose near = plain.world.tcp_pose(Arm::Right);
+  near.linear() = Eigen::Matrix3d::Identity();
+  near.translation().z() -= 0.1;
+  plain.world.set_object_pose(a, near);
+  const double d = plain.world.min_distance(arm, 0.2);
+  ASSERT_GT(d, 0.0);
+  ASSERT_LT(d + 0.003, without);  // the box is the nearest thing
+  for (double clearance : {d - 0.002, d + 0.002}) {
+    MotionParams mp;
+    mp.object_shrink = 0.0;
+    mp.clearance = clearance;
+    scene::CollisionScene rs = scene::make_collision_scene(yumi(), p, reasoning_world(mp));
+    rs.world.set_robot_state(scene::start_state(p));
+    rs.world.set_object_pose(rs.id("a"), near);
+    const Contacts c = arm_contacts(rs, Arm::Right, rs.world.robot_state().q(Arm::Right),
+                                    rs.world.robot_state().gripper[1], false, "");
+    EXPECT_EQ(c.movable.count("a"), clearance > d ? 1u : 0u) << "clearance " << clearance << ", distance " << d;
+    EXPECT_FALSE(c.hard);
+  }
+}
+
 }  // namespace
 }  // namespace htamp::reasoning
