@@ -1,5 +1,6 @@
 // `htamp generate clutter` (the paper's cluttered-table problems) and `htamp check PROBLEM.yaml`
 // (load, validate, print a JSON summary). Bad input throws htamp::InputError: main prints it, exit 2.
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -12,6 +13,9 @@
 #include "scene/problem_yaml.h"
 #include "scene/robot_check.h"
 #include "scene/summary.h"
+#include "motion/ompl_logging.h"
+#include "sim/plan_json.h"
+#include "tamp/clutter_witness.h"
 
 namespace htamp::cli {
 
@@ -20,8 +24,34 @@ namespace {
 struct GenerateClutterOptions {
   int objects = 15;
   uint64_t seed = 0;
+  uint64_t variant = 0;
   std::string output;
+  std::string witness;  // the witness plan (htamp-plan JSON), if wanted
+  std::string summary;  // the witness's statistics (JSON), if wanted
 };
+
+nlohmann::json witness_summary(const tamp::WitnessedClutter& w, double seconds) {
+  nlohmann::json removals = nlohmann::json::array();
+  int one_arm = 0;
+  for (const tamp::WitnessRemoval& r : w.witness.removals) {
+    nlohmann::json free = nlohmann::json::array();
+    for (int a = 0; a < 2; ++a)
+      if (r.free_pick[a]) free.push_back(a == 0 ? "left" : "right");
+    removals.push_back({{"object", r.object}, {"arm", r.arm == 0 ? "left" : "right"}, {"free_pick", free}});
+    one_arm += r.one_arm();
+  }
+  return {{"problem", w.scene.problem.name},
+          {"variant", w.variant},
+          {"rejected", w.rejected},
+          {"ring", w.scene.ring.size()},
+          {"removals", removals},
+          {"one_arm_removals", one_arm},
+          {"target_arm", w.witness.target_arm == 0 ? "left" : "right"},
+          {"needs_both_arms", w.witness.needs_both_arms()},
+          {"actions", w.witness.actions.size()},
+          {"plan_seconds", w.witness.plan.duration()},
+          {"seconds", seconds}};
+}
 
 void write_text(const std::string& path, const std::string& text) {
   if (path.empty() || path == "-") {
@@ -44,13 +74,26 @@ void register_scene_commands(CLI::App& app, CommandContext& ctx) {
   clutter->add_option("--objects,-n", clutter_options->objects, "Objects around the target (15..40 in the paper)")
       ->check(CLI::Range(1, 60));
   clutter->add_option("--seed,-s", clutter_options->seed, "Random seed (the scene is a function of N and the seed)");
+  clutter->add_option("--variant", clutter_options->variant,
+                      "Start from the seed's scene of this variant (default 0: the benchmark's scene is the first with a witness)");
   clutter->add_option("-o,--output", clutter_options->output, "Write the YAML here instead of stdout");
+  clutter->add_option("--witness", clutter_options->witness,
+                      "Also write the scene's witness: a hybrid plan (htamp-plan JSON) that solves it in MuJoCo");
+  clutter->add_option("--summary", clutter_options->summary,
+                      "Write the witness's statistics (JSON: variant, removals, one-arm removals, time) here ('-': stdout)");
   clutter->callback([clutter_options, &ctx] {
     scene::ClutterParams params;
     params.objects = clutter_options->objects;
     params.seed = clutter_options->seed;
-    const scene::ClutterScene s = scene::generate_clutter(params);
-    write_text(clutter_options->output, scene::write_problem_yaml(s.problem));
+    params.variant = clutter_options->variant;
+    motion::quiet_ompl_logging();
+    const auto t0 = std::chrono::steady_clock::now();
+    const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+    const tamp::WitnessedClutter w = tamp::generate_witnessed_clutter(params, model, tamp::witnessed_clutter_options());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_text(clutter_options->output, scene::write_problem_yaml(w.scene.problem));
+    if (!clutter_options->witness.empty()) sim::write_plan_file(w.witness.plan, clutter_options->witness);
+    if (!clutter_options->summary.empty()) write_text(clutter_options->summary, witness_summary(w, seconds).dump(2) + "\n");
     ctx.exit_code = kOk;
   });
 

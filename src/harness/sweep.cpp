@@ -4,6 +4,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <ostream>
 
 #include "core/error.h"
@@ -13,6 +14,7 @@
 #include "sim/plan_json.h"
 #include "sim/pick_place.h"
 #include "sim/plan_runner.h"
+#include "tamp/clutter_witness.h"
 #include "tamp/htamp_planner.h"
 
 namespace htamp::harness {
@@ -95,6 +97,7 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
     const std::vector<uint64_t> scene_seeds = generated ? g.scene_seeds : std::vector<uint64_t>{0};
     int group_runs = 0, group_successes = 0;
     for (uint64_t scene_seed : scene_seeds) {
+      std::optional<scene::Problem> witnessed;  // this scene seed's clutter scene, generated once
       for (uint64_t planner_seed : e.planner_seeds) {
         RunRecord r;
         r.experiment = e.name;
@@ -109,7 +112,10 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
             scene::ClutterParams params;
             params.objects = g.clutter_objects;
             params.seed = scene_seed;
-            problem = scene::generate_clutter(params).problem;
+            // The benchmark's witnessed scenes (the ones `htamp generate clutter --witness` writes).
+            if (!witnessed)
+              witnessed = tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
+            problem = *witnessed;
             r.objects = g.clutter_objects;
           } else if (g.source == ProblemGroup::Source::PickPlace) {
             problem = sim::make_pick_place_scene(scene_seed).problem;

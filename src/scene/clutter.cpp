@@ -102,12 +102,16 @@ namespace {
 struct PlacementJam {};
 
 ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream) {
-  SeededRandom rng((params.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(params.objects)) ^ (stream * 0xD1B54A32D192ED03ULL));
+  SeededRandom rng(((params.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(params.objects)) ^
+                    (stream * 0xD1B54A32D192ED03ULL)) +
+                   params.variant * 0x94D049BB133111EBULL);
   ClutterScene scene;
   Problem& p = scene.problem;
-  p.name = "clutter_" + std::to_string(params.objects) + "_s" + std::to_string(params.seed);
+  const std::string variant = params.variant ? "_v" + std::to_string(params.variant) : "";
+  p.name = "clutter_" + std::to_string(params.objects) + "_s" + std::to_string(params.seed) + variant;
   p.description = "Cluttered table (HTAMP paper, section 8): hold the red target among " +
-                  std::to_string(params.objects) + " objects, side grasps only; seed " + std::to_string(params.seed) + ".";
+                  std::to_string(params.objects) + " objects, side grasps only; seed " + std::to_string(params.seed) +
+                  (params.variant ? ", variant " + std::to_string(params.variant) : "") + ".";
   p.table = params.table;
   p.grasps.top = false;
   p.grasps.side = true;

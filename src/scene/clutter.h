@@ -31,6 +31,9 @@ namespace htamp::scene {
 struct ClutterParams {
   int objects = 15;                 // N: objects around the target (the target is extra)
   uint64_t seed = 0;
+  // Which of the seed's scenes: 0 is the first; a witnessed generator (tamp/clutter_witness.h) moves on to
+  // the next when a scene has no witness. Still a function of (N, seed, variant).
+  uint64_t variant = 0;
   Table table;                      // from the robot model; the workspace below must lie on it
   // Where objects stand (their whole footprint), world frame, in front of the robot; tuned with the
   // YuMi's side-grasp reachability at table height (tests/scene/clutter_reach_test.cpp proves the result).

@@ -6,7 +6,6 @@
 #include <cstdlib>
 
 #include "core/error.h"
-#include "sim/problem_hash.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/stacking_symbols.h"
 #include "task/checked_heuristic.h"
@@ -141,41 +140,15 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     }
 
     // Replay the plan through the validator's records: the hybrid plan.
-    sim::HybridPlan plan;
-    plan.problem = {problem.name, sim::problem_hash(problem)};
-    plan.initial.arm[0] = std::vector<double>(problem.start.left.begin(), problem.start.left.end());
-    plan.initial.arm[1] = std::vector<double>(problem.start.right.begin(), problem.start.right.end());
-    task::State s = start;
-    bool complete = true;
-    int index = 0;
     std::vector<std::string> names;
-    for (task::ActionId a : pr.result.plan) {
-      const std::vector<sim::PlanStep>* steps = validator.steps(s, a);
-      if (!steps) {
-        complete = false;
-        break;
-      }
-      if (!task.actions[a].auxiliary) {
-        for (sim::PlanStep st : *steps) {
-          st.action_index = index;
-          plan.steps.push_back(std::move(st));
-        }
-        names.push_back(task.action_name(a));
-        ++index;
-      }
-      s = task::apply(task, s, a);
-    }
-    if (!complete) {
+    std::optional<sim::HybridPlan> plan = replay_hybrid_plan(problem, task, validator, start, pr.result.plan, &names);
+    if (!plan) {
       result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
       continue;
     }
-    sim::PlanStep hold;
-    hold.kind = sim::StepKind::Wait;
-    hold.duration = 0.5;
-    plan.steps.push_back(hold);
     result.status = HtampResult::Status::Solved;
     result.plan = std::move(names);
-    result.hybrid = std::move(plan);
+    result.hybrid = std::move(*plan);
     result.message.clear();
     break;
   }

@@ -6,6 +6,8 @@
 #include <cstdlib>
 
 #include "sim/path_timing.h"
+#include "sim/problem_hash.h"
+#include "task/successor.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/stacking_slots.h"
 
@@ -367,6 +369,36 @@ task::TransitionCheck LazyMotionValidator::check(const task::State& from, task::
   }
   ctx_.realized[ctx_.geometry.key(to)] = o.next;
   steps_[{key, action}] = std::move(o.steps);
+  return out;
+}
+
+std::optional<sim::HybridPlan> replay_hybrid_plan(const scene::Problem& problem, const task::Task& task,
+                                                  const LazyMotionValidator& validator, const task::State& start,
+                                                  const std::vector<task::ActionId>& plan,
+                                                  std::vector<std::string>* names) {
+  sim::HybridPlan out;
+  out.problem = {problem.name, sim::problem_hash(problem)};
+  out.initial.arm[0] = std::vector<double>(problem.start.left.begin(), problem.start.left.end());
+  out.initial.arm[1] = std::vector<double>(problem.start.right.begin(), problem.start.right.end());
+  task::State s = start;
+  int index = 0;
+  for (task::ActionId a : plan) {
+    const std::vector<sim::PlanStep>* steps = validator.steps(s, a);
+    if (!steps) return std::nullopt;
+    if (!task.actions[a].auxiliary) {
+      for (sim::PlanStep st : *steps) {
+        st.action_index = index;
+        out.steps.push_back(std::move(st));
+      }
+      if (names) names->push_back(task.action_name(a));
+      ++index;
+    }
+    s = task::apply(task, s, a);
+  }
+  sim::PlanStep hold;
+  hold.kind = sim::StepKind::Wait;
+  hold.duration = 0.5;
+  out.steps.push_back(hold);
   return out;
 }
 

@@ -91,4 +91,12 @@ class LazyMotionValidator : public task::TransitionValidator {
   ValidatorStats stats_;
 };
 
+// The hybrid plan of a validated action sequence from `start`: each accepted transition's steps in order
+// (auxiliary actions add none), then a short hold. nullopt when a transition was never accepted. `names`
+// (optional) receives the symbolic actions.
+std::optional<sim::HybridPlan> replay_hybrid_plan(const scene::Problem& problem, const task::Task& task,
+                                                  const LazyMotionValidator& validator, const task::State& start,
+                                                  const std::vector<task::ActionId>& plan,
+                                                  std::vector<std::string>* names = nullptr);
+
 }  // namespace htamp::tamp

@@ -16,3 +16,8 @@ endif()
 add_executable(tamp_heavy_test heavy_test.cpp)
 target_link_libraries(tamp_heavy_test PRIVATE htamp_tamp GTest::gtest_main)
 gtest_discover_tests(tamp_heavy_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS heavy)
+
+# Heavy: the clutter sweep's witnesses (N = 15 .. 40) run in MuJoCo (ctest -L heavy).
+add_executable(tamp_witness_heavy_test clutter_witness_heavy_test.cpp)
+target_link_libraries(tamp_witness_heavy_test PRIVATE htamp_tamp GTest::gtest_main)
+gtest_discover_tests(tamp_witness_heavy_test DISCOVERY_TIMEOUT 30 PROPERTIES LABELS heavy TIMEOUT 7200)

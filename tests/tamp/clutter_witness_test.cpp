@@ -1,0 +1,84 @@
+// Witnessed clutter scenes: every benchmark scene comes with a hybrid plan that solves it, and that plan,
+// read back from its JSON form, holds in MuJoCo under the full verdict (the red target held, nothing else
+// fell, tipped or moved more than 2 cm without being manipulated). One clutter-15 and one clutter-25 scene
+// here; the sweep's scenes (N = 15 .. 40) in clutter_witness_heavy_test.cpp.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "yumi_model.h"
+#include "scene/problem_yaml.h"
+#include "sim/plan_json.h"
+#include "sim/plan_runner.h"
+#include "tamp/clutter_witness.h"
+
+namespace htamp::tamp {
+namespace {
+
+using testing::yumi;
+
+WitnessedClutter witnessed(int n, uint64_t seed) {
+  scene::ClutterParams p;
+  p.objects = n;
+  p.seed = seed;
+  return generate_witnessed_clutter(p, yumi(), witnessed_clutter_options());
+}
+
+// The witness as a file would carry it, executed on the scene as a file would carry it.
+sim::Verdict run_from_files(const WitnessedClutter& w) {
+  const scene::Problem problem = scene::load_problem_string(scene::write_problem_yaml(w.scene.problem), "c.yaml");
+  const sim::HybridPlan plan = sim::parse_plan_json(sim::plan_to_json(w.witness.plan), "witness.json");
+  sim::PlanRunner runner(problem, sim::RunOptions{});
+  return runner.run(plan, "witness.json");
+}
+
+void expect_witness_holds(int n, uint64_t seed) {
+  SCOPED_TRACE("clutter-" + std::to_string(n) + " seed " + std::to_string(seed));
+  const WitnessedClutter w = witnessed(n, seed);
+  ASSERT_TRUE(w.witness.ok) << w.witness.failure;
+  EXPECT_EQ(w.rejected.size(), w.variant) << "every earlier variant was rejected, with its reason";
+  // Blockers go (the ring among them), then an arm picks the target.
+  EXPECT_FALSE(w.witness.removals.empty());
+  ASSERT_FALSE(w.witness.actions.empty());
+  EXPECT_EQ(w.witness.actions.back().rfind("(pickup ", 0), 0u) << w.witness.actions.back();
+  int ring_removed = 0;
+  for (const WitnessRemoval& r : w.witness.removals)
+    ring_removed += std::count(w.scene.ring.begin(), w.scene.ring.end(), r.object) > 0;
+  EXPECT_GE(ring_removed, 1) << "the target's ring is opened";
+  const sim::Verdict v = run_from_files(w);
+  EXPECT_TRUE(v.goal_met);
+  EXPECT_FALSE(v.diverged);
+  for (const std::string& d : v.damage) ADD_FAILURE() << d;
+  EXPECT_TRUE(v.success());
+}
+
+TEST(ClutterWitness, FifteenObjectsWitnessHoldsInPhysics) { expect_witness_holds(15, 2); }
+
+TEST(ClutterWitness, TwentyFiveObjectsWitnessHoldsInPhysics) { expect_witness_holds(25, 3); }
+
+TEST(ClutterWitness, SameSeedSameSceneAndWitness) {
+  const WitnessedClutter a = witnessed(15, 4), b = witnessed(15, 4);
+  EXPECT_EQ(scene::write_problem_yaml(a.scene.problem), scene::write_problem_yaml(b.scene.problem));
+  EXPECT_EQ(sim::plan_to_json(a.witness.plan), sim::plan_to_json(b.witness.plan));
+}
+
+// A scene whose only witness the judge refuses is replaced by the seed's next variant; the reasons are kept.
+TEST(ClutterWitness, RefusedWitnessMovesOnToTheNextVariant) {
+  scene::ClutterParams p;
+  p.objects = 15;
+  p.seed = 5;
+  WitnessedClutterOptions o;
+  int calls = 0;
+  o.judge = [&calls](const scene::Problem&, const sim::HybridPlan&) { return ++calls == 1 ? "refused" : ""; };
+  const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), o);
+  EXPECT_GE(w.variant, 1u);
+  ASSERT_FALSE(w.rejected.empty());
+  EXPECT_NE(w.rejected.back().find("refused"), std::string::npos);
+  EXPECT_NE(w.scene.problem.name.find("_v"), std::string::npos) << w.scene.problem.name;
+  o.max_variants = 1;
+  o.judge = [](const scene::Problem&, const sim::HybridPlan&) { return std::string("refused"); };
+  EXPECT_THROW(generate_witnessed_clutter(p, yumi(), o), InputError);
+}
+
+}  // namespace
+}  // namespace htamp::tamp
