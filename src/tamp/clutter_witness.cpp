@@ -72,7 +72,11 @@ class WitnessBuilder {
   }
   std::vector<int> arms_by_side(int object) const;
   bool take_target(ClutterWitness& w);
-  std::optional<int> next_removal(int object, int depth, std::set<int>& visited);
+  struct GraspRef {
+    int object = -1, arm = 0, grasp = -1;
+  };
+  std::optional<int> next_removal(int object, int depth, std::set<int>& visited, std::vector<GraspRef>& chain);
+  bool stays_out_of_the_way(int object, const Pose& place);
   bool remove(int object, ClutterWitness& w);
   bool carry_away(int object, int arm, int grasp, int attempt_base);
   std::optional<std::pair<Pose, int>> place_for(int object, int arm, std::optional<int> held, int attempt);
@@ -91,9 +95,10 @@ class WitnessBuilder {
   std::vector<int> slot_;  // per object: the slot it stands at now
   std::map<std::array<int, 3>, std::vector<task::ActionId>> actions_;  // by (kind, arm, object)
   std::vector<task::ActionId> plan_;
+  std::vector<GraspRef> chain_;  // the grasps the object being removed is in the way of (target first)
   // Why the last removal failed: placements without a sample, without a transfer grasp; refused motions.
   struct Misses {
-    int no_place = 0, no_transfer = 0, move = 0, pickup = 0, carry = 0, putdown = 0;
+    int no_place = 0, no_transfer = 0, in_way = 0, move = 0, pickup = 0, carry = 0, putdown = 0;
   } misses_;
 };
 
@@ -137,30 +142,49 @@ bool WitnessBuilder::take_target(ClutterWitness& w) {
 }
 
 // An object in the way of `object` (of the least blocked grasp of each arm that reaches it) that some arm
-// can pick now, searching blockers of blockers up to max_depth.
-std::optional<int> WitnessBuilder::next_removal(int object, int depth, std::set<int>& visited) {
+// can pick now, searching blockers of blockers up to max_depth; `chain` receives the grasps it is in the
+// way of, the target's first.
+std::optional<int> WitnessBuilder::next_removal(int object, int depth, std::set<int>& visited,
+                                                std::vector<GraspRef>& chain) {
   if (depth > options_.max_depth) return std::nullopt;
   const std::set<int> fixed = object == target_ ? std::set<int>{} : std::set<int>{target_};
-  std::vector<std::set<std::string>> ways;
+  std::vector<std::pair<GraspRef, std::set<std::string>>> ways;
   for (int arm : arms_by_side(object)) {
     if (!reach_[object][arm]) continue;
     const reasoning::ReachAnswer ra =
         reasoner_.reach_removable(world(), arm_of(arm), object, world().poses[object], fixed);
-    if (ra.grasp >= 0 && !ra.blockers.empty()) ways.push_back(ra.blockers);
+    if (ra.grasp >= 0 && !ra.blockers.empty()) ways.push_back({GraspRef{object, arm, ra.grasp}, ra.blockers});
   }
-  std::stable_sort(ways.begin(), ways.end(), [](const auto& a, const auto& b) { return a.size() < b.size(); });
-  std::vector<int> deeper;
-  for (const std::set<std::string>& way : ways) {
-    for (const std::string& name : way) {
+  std::stable_sort(ways.begin(), ways.end(), [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+  std::vector<std::pair<int, GraspRef>> deeper;
+  for (const auto& [grasp, blockers] : ways) {
+    for (const std::string& name : blockers) {
       const int b = reasoner_.object_index(name);
       if (b < 0 || b == target_ || !visited.insert(b).second) continue;
-      if (free_pick(0, b) || free_pick(1, b)) return b;
-      deeper.push_back(b);
+      if (free_pick(0, b) || free_pick(1, b)) {
+        chain.push_back(grasp);
+        return b;
+      }
+      deeper.push_back({b, grasp});
     }
   }
-  for (int b : deeper)
-    if (std::optional<int> r = next_removal(b, depth + 1, visited)) return r;
+  for (const auto& [b, grasp] : deeper) {
+    chain.push_back(grasp);
+    if (std::optional<int> r = next_removal(b, depth + 1, visited, chain)) return r;
+    chain.pop_back();
+  }
   return std::nullopt;
+}
+
+// Put at `place`, is the object out of the way of every grasp it is removed for?
+bool WitnessBuilder::stays_out_of_the_way(int object, const Pose& place) {
+  WorldView w = world();
+  w.poses[object] = place;
+  for (const GraspRef& g : chain_) {
+    const reasoning::PickMotion& m = reasoner_.pick(w, arm_of(g.arm), g.object, w.poses[g.object], g.grasp);
+    if (m.contacts.movable.count(problem_.movable[object].name)) return false;
+  }
+  return true;
 }
 
 // A place on the arm's side of the table, clear of the objects standing there now and of the target's
@@ -184,8 +208,10 @@ std::optional<std::pair<Pose, int>> WitnessBuilder::place_for(int object, int ar
     req.keep_out.emplace_back(t - Eigen::Vector2d(back, 0), options_.keep_out_radius);
   req.gap = options_.place_gap;
   req.samples = options_.place_samples;
-  req.yaw_pivot = reasoning::shoulder_xy(arm_of(arm));
-  req.hand_from = req.yaw_pivot;
+  // Every other attempt turns the object with its bearing from the shoulder (the hand keeps its direction
+  // relative to the arm), the others keep its yaw (the hand keeps its direction in the world).
+  req.hand_from = reasoning::shoulder_xy(arm_of(arm));
+  if (attempt % 2 == 0) req.yaw_pivot = req.hand_from;
   req.seed = mix(mix(options_.seed, static_cast<uint64_t>(object) * 4 + static_cast<uint64_t>(arm)),
                  static_cast<uint64_t>(plan_.size()) * 64 + static_cast<uint64_t>(attempt));
   const reasoning::PlacementResult p = reasoner_.placement(object, from, req);
@@ -196,6 +222,10 @@ std::optional<std::pair<Pose, int>> WitnessBuilder::place_for(int object, int ar
   const reasoning::TransferChoice c = reasoner_.transfer(w, arm_of(arm), object, from, p.pose, held);
   if (!c.ok) {
     ++misses_.no_transfer;
+    return std::nullopt;
+  }
+  if (!stays_out_of_the_way(object, p.pose)) {
+    ++misses_.in_way;
     return std::nullopt;
   }
   return std::make_pair(p.pose, c.grasp);
@@ -282,7 +312,8 @@ ClutterWitness WitnessBuilder::run() {
       return w;
     }
     std::set<int> visited;
-    const std::optional<int> next = next_removal(target_, 0, visited);
+    chain_.clear();
+    const std::optional<int> next = next_removal(target_, 0, visited, chain_);
     if (!next) {
       w.failure = "after " + std::to_string(w.removals.size()) + " removals no object in the target's way can be picked";
       return w;
@@ -291,6 +322,7 @@ ClutterWitness WitnessBuilder::run() {
       w.failure = "no free place or motion to carry " + problem_.movable[*next].name + " away (removal " +
                   std::to_string(w.removals.size() + 1) + "; tries without a place " +
                   std::to_string(misses_.no_place) + ", without a transfer grasp " + std::to_string(misses_.no_transfer) +
+                  ", in the way again " + std::to_string(misses_.in_way) +
                   ", refused move " + std::to_string(misses_.move) + ", pickup " + std::to_string(misses_.pickup) +
                   ", carry " + std::to_string(misses_.carry) + ", put down " + std::to_string(misses_.putdown) + ")" +
                   removed_list(w);
