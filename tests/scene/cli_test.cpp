@@ -71,6 +71,21 @@ TEST(SceneCli, GenerateClutterPrintsALoadableProblem) {
   EXPECT_EQ(htamp("check '" + path + "'").code, 0);
 }
 
+// --witness writes the scene's witness plan: executed on the written scene it holds in MuJoCo (exit 0).
+TEST(SceneCli, GenerateClutterWritesAWitnessThatHoldsInMujoco) {
+  const std::string scene = (scratch_dir() / "witnessed.yaml").string();
+  const std::string plan = (scratch_dir() / "witness.json").string();
+  const std::string summary = (scratch_dir() / "summary.json").string();
+  const CommandRun g = htamp("generate clutter -n 15 -s 2 -o '" + scene + "' --witness '" + plan + "' --summary '" + summary + "'");
+  ASSERT_EQ(g.code, 0) << g.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(summary));
+  EXPECT_EQ(j["problem"].get<std::string>(), load_problem_file(scene).name);
+  EXPECT_GE(j["removals"].size(), 1u);
+  const CommandRun e = htamp("execute '" + scene + "' '" + plan + "'");
+  EXPECT_EQ(e.code, 0) << e.out << e.err;
+  EXPECT_TRUE(nlohmann::json::parse(e.out)["success"].get<bool>());
+}
+
 TEST(SceneCli, CheckPrintsASummary) {
   const CommandRun r = htamp(std::string("check '") + HTAMP_SOURCE_DIR + "/domains/tray_shelf/tray_shelf.yaml'");
   ASSERT_EQ(r.code, 0) << r.err;
