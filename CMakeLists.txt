@@ -57,7 +57,10 @@ add_compile_definitions(
 #   scene     problem files (YAML), generators for the paper's problems
 #   sim       MuJoCo scene builder, plan executor, physics verdict
 #   render    OSMesa offscreen rendering, PNG/video/contact sheet
-set(HTAMP_LAYERS core pddl task geometry collision motion scene sim render reasoning tamp harness)
+#   reasoning, tamp  relaxed geometric reasoning; the HTAMP planner
+#   baselines the paper's comparison planners Ap1 and Ap2
+#   harness   experiment sweeps and reports
+set(HTAMP_LAYERS core pddl task geometry collision motion scene sim render reasoning tamp baselines harness)
 
 enable_testing()
 add_subdirectory(src)

@@ -15,8 +15,25 @@
 #include "sim/plan_json.h"
 #include "sim/plan_runner.h"
 #include "tamp/htamp_planner.h"
+#include "baselines/ap2_kpiece.h"
 
 namespace htamp::cli {
+namespace {
+
+// Runs the plan in MuJoCo, prints the verdict; true when it succeeds.
+bool execute_and_judge(const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& label,
+                       const sim::VerdictThresholds& thresholds, bool weld) {
+  sim::RunOptions ro;
+  ro.execution.weld_grasps = weld;
+  ro.thresholds = thresholds;
+  sim::PlanRunner runner(problem, ro);
+  const sim::Verdict v = runner.run(plan, label);
+  std::cout << sim::verdict_to_json(v) << "\n";
+  std::printf("physics verdict: %s\n", v.success() ? "success" : "failure");
+  return v.success();
+}
+
+}  // namespace
 
 void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   struct Args {
@@ -26,6 +43,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     int trials = 5;
     bool execute = false;
     bool weld = false;
+    std::string planner = "htamp";
+    long propagations = 60000;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem with HTAMP (task and motion), optionally run it in MuJoCo");
@@ -36,9 +55,36 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--out,-o", args->out, "write the hybrid plan (JSON) here");
   cmd->add_flag("--execute", args->execute, "run the plan in MuJoCo and print the physics verdict");
   cmd->add_flag("--weld", args->weld, "with --execute: attach grasped objects by welds (diagnosis)");
+  cmd->add_option("--planner", args->planner, "htamp (default), ap2 (KPIECE over MuJoCo states)")
+      ->check(CLI::IsMember({"htamp", "ap2"}));
+  cmd->add_option("--propagations", args->propagations, "ap2: budget in propagation steps (default 60000)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([args, &ctx] {
     motion::quiet_ompl_logging();
     const scene::Problem problem = scene::load_problem_file(args->problem);
+    if (args->planner == "ap2") {
+      baselines::Ap2Options o;
+      o.seed = args->seed;
+      o.timeout = args->timeout;
+      o.max_propagations = args->propagations;
+      const baselines::Ap2Result r = baselines::solve_ap2(problem, o);
+      std::printf("status: %s\n", baselines::status_name(r.status));
+      if (!r.message.empty()) std::printf("message: %s\n", r.message.c_str());
+      std::printf("ap2: %ld propagations (%.0f per second), %ld grasp tests, %ld tree motions, closest %.3f m\n",
+                  r.propagations, r.propagations_per_second, r.grasp_tests, r.tree_motions, r.best_goal_distance);
+      std::printf("time: total %.3f s\n", r.planning_time);
+      if (r.status != baselines::Ap2Result::Status::Solved) {
+        ctx.exit_code = r.status == baselines::Ap2Result::Status::Timeout ? kTimeout : kNegative;
+        return;
+      }
+      std::printf("plan (%zu actions, %.1f s of motion):\n", r.plan.size(), r.hybrid.duration());
+      for (size_t i = 0; i < r.plan.size(); ++i) std::printf("  %2zu %s\n", i, r.plan[i].c_str());
+      if (!args->out.empty()) sim::write_plan_file(r.hybrid, args->out);
+      ctx.exit_code = kOk;
+      if (args->execute && !execute_and_judge(problem, r.hybrid, "ap2 plan", baselines::ap2_thresholds(), args->weld))
+        ctx.exit_code = kNegative;
+      return;
+    }
     const auto robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
     tamp::HtampOptions o;
     o.seed = args->seed;
@@ -61,15 +107,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     for (size_t i = 0; i < r.plan.size(); ++i) std::printf("  %2zu %s\n", i, r.plan[i].c_str());
     if (!args->out.empty()) sim::write_plan_file(r.hybrid, args->out);
     ctx.exit_code = kOk;
-    if (args->execute) {
-      sim::RunOptions ro;
-      ro.execution.weld_grasps = args->weld;
-      sim::PlanRunner runner(problem, ro);
-      const sim::Verdict v = runner.run(r.hybrid, "htamp plan");
-      std::cout << sim::verdict_to_json(v) << "\n";
-      std::printf("physics verdict: %s\n", v.success() ? "success" : "failure");
-      if (!v.success()) ctx.exit_code = kNegative;
-    }
+    if (args->execute && !execute_and_judge(problem, r.hybrid, "htamp plan", {}, args->weld)) ctx.exit_code = kNegative;
   });
 }
 
