@@ -348,16 +348,6 @@ class SeededKpiece : public oc::KPIECE1 {
 
 }  // namespace
 
-const char* status_name(Ap2Result::Status s) {
-  switch (s) {
-    case Ap2Result::Status::Solved: return "solved";
-    case Ap2Result::Status::NoPlan: return "no-plan";
-    case Ap2Result::Status::Timeout: return "timeout";
-    case Ap2Result::Status::NotApplicable: return "not-applicable";
-  }
-  return "?";
-}
-
 sim::VerdictThresholds ap2_thresholds() {
   sim::VerdictThresholds t;
   t.moved = std::numeric_limits<double>::infinity();
@@ -463,6 +453,13 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
     reach.action = "(push-reach " + std::string(kArmName[arm]) + " " + target + ")";
     reach.action_index = 0;
     result.reach_time = reach.end_time();
+    const mjModel* m = prop.model();
+    for (std::size_t i = 0; i < problem.movable.size(); ++i) {
+      const int adr = StateLayout::kQpos + m->jnt_qposadr[m->body_jntadr[prop.scene().index.movable_body[i]]];
+      const Eigen::Vector3d from(s0[adr], s0[adr + 1], s0[adr + 2]);
+      const Eigen::Vector3d to(knots.back()[adr], knots.back()[adr + 1], knots.back()[adr + 2]);
+      if (problem.movable[i].name != target && (to - from).norm() > 0.02) ++result.objects_pushed;
+    }
     const std::vector<double> last(knots.back().begin() + StateLayout::kKnot,
                                    knots.back().begin() + StateLayout::kKnot + 7);
     result.hybrid.problem = {problem.name, sim::problem_hash(problem)};

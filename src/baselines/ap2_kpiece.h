@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "baselines/mujoco_propagator.h"
+#include "baselines/planner.h"
 #include "scene/problem.h"
 #include "sim/plan.h"
 #include "sim/verdict.h"
@@ -21,7 +22,7 @@ namespace htamp::baselines {
 
 struct Ap2Options {
   uint64_t seed = 1;
-  long max_propagations = 60000;    // the budget: propagation steps (0.1 s of simulation each), grasp tests included
+  long max_propagations = 6000;     // the budget (about 60 s of one core at ~100 per second): propagation steps (0.1 s of simulation each), grasp tests included
   double timeout = 0;               // s, a safety valve only (0: none); the budget decides answers
   int arm = -1;                     // 0 left, 1 right, -1: the arm on the target's side of the robot
   double max_joint_speed = 0.8;     // rad/s, the controls' bounds
@@ -36,7 +37,7 @@ struct Ap2Options {
 };
 
 struct Ap2Result {
-  enum class Status { Solved, NoPlan, Timeout, NotApplicable };
+  using Status = PlannerOutcome::Status;
   Status status = Status::NoPlan;
   std::string message;
   std::vector<std::string> plan;    // symbolic summary: the push-and-reach motion, the grasp and lift
@@ -45,13 +46,12 @@ struct Ap2Result {
   long propagations = 0;            // propagation steps spent (tree growth and grasp tests)
   long grasp_tests = 0;             // states where closing and lifting was tried in physics
   long tree_motions = 0;            // KPIECE's motions
+  int objects_pushed = 0;           // objects other than the target moved > 2 cm in the planned final state
   double planning_time = 0;         // s, wall clock
   double propagations_per_second = 0;
   double reach_time = 0;            // s of simulated motion to the grasp
   double best_goal_distance = 0;    // m (0.05 m per rad), least over the tree: how close the search came
 };
-
-const char* status_name(Ap2Result::Status s);  // "solved" / "no-plan" / "timeout" / "not-applicable"
 
 // Ap2's verdict thresholds: displaced objects are the method (it pushes), falling off and tipping are not.
 sim::VerdictThresholds ap2_thresholds();

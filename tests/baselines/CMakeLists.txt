@@ -1,3 +1,11 @@
 add_executable(baselines_test propagator_test.cpp ap2_test.cpp)
 target_link_libraries(baselines_test PRIVATE htamp_baselines GTest::gtest_main)
 gtest_discover_tests(baselines_test DISCOVERY_TIMEOUT 30)
+
+if(TARGET htamp)
+  add_executable(baselines_cli_test cli_test.cpp)
+  target_link_libraries(baselines_cli_test PRIVATE htamp_baselines GTest::gtest_main)
+  target_compile_definitions(baselines_cli_test PRIVATE HTAMP_BINARY="$<TARGET_FILE:htamp>")
+  add_dependencies(baselines_cli_test htamp)
+  gtest_discover_tests(baselines_cli_test DISCOVERY_TIMEOUT 30)
+endif()

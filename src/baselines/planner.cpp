@@ -1,0 +1,110 @@
+#include "baselines/planner.h"
+
+#include <cstdio>
+#include <set>
+
+#include "baselines/ap2_kpiece.h"
+#include "geometry/model_paths.h"
+#include "geometry/robot_model.h"
+#include "tamp/htamp_planner.h"
+
+namespace htamp::baselines {
+namespace {
+
+int objects_named(const sim::HybridPlan& plan) {
+  std::set<std::string> names;
+  for (const sim::PlanStep& s : plan.steps)
+    if (!s.object.empty()) names.insert(s.object);
+  return static_cast<int>(names.size());
+}
+
+class HtampAdapter : public Planner {
+ public:
+  explicit HtampAdapter(const PlannerSettings& s) : settings_(s) {}
+  const char* name() const override { return "htamp"; }
+  PlannerOutcome solve(const scene::Problem& problem) override {
+    const auto robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+    tamp::HtampOptions o;
+    o.seed = settings_.seed;
+    o.timeout = settings_.timeout;
+    o.max_trials = settings_.trials;
+    const tamp::HtampResult r = tamp::solve_htamp(problem, robot, o);
+    PlannerOutcome out;
+    out.status = r.status == tamp::HtampResult::Status::Solved    ? PlannerOutcome::Status::Solved
+                 : r.status == tamp::HtampResult::Status::Timeout ? PlannerOutcome::Status::Timeout
+                                                                  : PlannerOutcome::Status::NoPlan;
+    out.message = r.message;
+    out.plan = r.plan;
+    out.hybrid = r.hybrid;
+    out.times = {r.times.grounding + r.times.task, r.times.reasoning, r.times.motion, r.times.total};
+    out.counters.objects_moved = objects_named(r.hybrid);
+    out.counters.replans = std::max(0, r.trials - 1);
+    char line[320];
+    std::snprintf(line, sizeof(line),
+                  "task: %d facts, %d actions; trials %d; evaluated %ld, expanded %ld, heuristic updates %ld, "
+                  "refused transitions %ld; cache %ld hits / %ld misses",
+                  r.facts, r.actions, r.trials, r.evaluated, r.expanded, r.heuristic_rejections,
+                  r.rejected_transitions, r.cache_hits, r.cache_misses);
+    out.details = line;
+    return out;
+  }
+
+ private:
+  PlannerSettings settings_;
+};
+
+class Ap2Adapter : public Planner {
+ public:
+  explicit Ap2Adapter(const PlannerSettings& s) : settings_(s) {}
+  const char* name() const override { return "ap2"; }
+  PlannerOutcome solve(const scene::Problem& problem) override {
+    Ap2Options o;
+    o.seed = settings_.seed;
+    o.timeout = settings_.timeout;
+    o.max_propagations = settings_.propagations;
+    const Ap2Result r = solve_ap2(problem, o);
+    PlannerOutcome out;
+    out.status = r.status;
+    out.message = r.message;
+    out.plan = r.plan;
+    out.hybrid = r.hybrid;
+    out.times = {0, 0, r.planning_time, r.planning_time};
+    out.counters.motion_planner_calls = r.status == Ap2Result::Status::NotApplicable ? 0 : 1;
+    out.counters.objects_moved = r.status == Ap2Result::Status::Solved ? r.objects_pushed + 1 : 0;
+    out.thresholds = ap2_thresholds();
+    char line[320];
+    std::snprintf(line, sizeof(line),
+                  "ap2: %ld propagations (%.0f per second), %ld grasp tests, %ld tree motions, closest %.3f m",
+                  r.propagations, r.propagations_per_second, r.grasp_tests, r.tree_motions, r.best_goal_distance);
+    out.details = line;
+    return out;
+  }
+
+ private:
+  PlannerSettings settings_;
+};
+
+}  // namespace
+
+const char* status_name(PlannerOutcome::Status s) {
+  switch (s) {
+    case PlannerOutcome::Status::Solved: return "solved";
+    case PlannerOutcome::Status::NoPlan: return "no-plan";
+    case PlannerOutcome::Status::Timeout: return "timeout";
+    case PlannerOutcome::Status::NotApplicable: return "not-applicable";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& planner_names() {
+  static const std::vector<std::string> names{"htamp", "ap2"};
+  return names;
+}
+
+std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerSettings& settings) {
+  if (name == "htamp") return std::make_unique<HtampAdapter>(settings);
+  if (name == "ap2") return std::make_unique<Ap2Adapter>(settings);
+  return nullptr;
+}
+
+}  // namespace htamp::baselines

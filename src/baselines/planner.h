@@ -1,0 +1,63 @@
+// One interface for the planners the harness compares — HTAMP (src/tamp), Ap1 and Ap2 (the paper's
+// baselines): a problem in, the hybrid plan (htamp-plan v1) out, with the same time split and the same
+// counters for every planner, so that differences in a table are the algorithms'.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scene/problem.h"
+#include "sim/plan.h"
+#include "sim/verdict.h"
+
+namespace htamp::baselines {
+
+// Wall-clock seconds. Planners without a part report 0 for it (Ap2 has no task planning).
+struct PlannerTimes {
+  double task = 0;       // symbolic search (and grounding)
+  double reasoning = 0;  // geometric reasoning (grasps, placements, reachability)
+  double motion = 0;     // motion planning (RRT-Connect queries; Ap2: the whole physics-based search)
+  double total = 0;
+};
+
+struct PlannerCounters {
+  long motion_planner_calls = -1;  // queries to a motion planner; -1: the planner does not report it
+  int objects_moved = 0;           // distinct objects the plan moves on purpose (picked, or pushed by Ap2's plan)
+  int replans = 0;                 // task-level re-plans or restarts after a failure
+};
+
+struct PlannerOutcome {
+  enum class Status { Solved, NoPlan, Timeout, NotApplicable };
+  Status status = Status::NoPlan;
+  std::string message;
+  std::vector<std::string> plan;   // symbolic actions
+  sim::HybridPlan hybrid;
+  PlannerTimes times;
+  PlannerCounters counters;
+  std::string details;             // one line of planner-specific statistics
+  sim::VerdictThresholds thresholds;  // how the physics should judge this planner's plans
+};
+
+const char* status_name(PlannerOutcome::Status s);  // "solved" / "no-plan" / "timeout" / "not-applicable"
+
+struct PlannerSettings {
+  uint64_t seed = 1;
+  double timeout = 60;       // s (HTAMP's limit; a safety valve for the budget-driven baselines); 0: none
+  int trials = 5;            // HTAMP's restarts
+  long propagations = 6000;  // Ap2's budget
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual const char* name() const = 0;
+  virtual PlannerOutcome solve(const scene::Problem& problem) = 0;
+};
+
+// "htamp" or "ap2"; nullptr for an unknown name.
+std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerSettings& settings);
+const std::vector<std::string>& planner_names();
+
+}  // namespace htamp::baselines
