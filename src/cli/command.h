@@ -7,6 +7,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
 
 namespace htamp::cli {
 
@@ -14,6 +15,7 @@ enum ExitCode : int { kOk = 0, kNegative = 1, kBadInput = 2, kTimeout = 3 };
 
 struct CommandContext {
   int exit_code = kOk;
+  std::string command_line;  // as typed, each word shell-quoted (for records of what was run)
 };
 
 // The shared parent of every layer's "htamp bench <what>": whichever layer registers first creates it.

@@ -22,6 +22,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "htamp 0.1");
   CommandContext ctx;
+  for (int k = 0; k < argc; ++k) {
+    std::string word = "'";
+    for (const char* c = argv[k]; *c; ++c) word += *c == '\'' ? std::string("'\\''") : std::string(1, *c);
+    ctx.command_line += (k ? " " : "") + word + "'";
+  }
   // REGISTER-COMMANDS (each layer adds one call here)
   register_geometry_commands(app, ctx);
   register_motion_commands(app, ctx);

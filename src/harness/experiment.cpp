@@ -2,8 +2,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 
+#include "core/fingerprint.h"
 #include "core/yaml_reader.h"
 
 namespace htamp::harness {
@@ -28,8 +31,8 @@ ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::str
   g.where = r.at(n);
   if (!n["label"]) r.fail(n, "a group needs a label");
   g.label = r.text(n["label"], "label");
-  if (g.label.empty() || g.label.find_first_of(",\"\n") != std::string::npos)
-    r.fail(n["label"], "label must be non-empty, without commas, quotes or line breaks");
+  if (g.label.empty() || g.label.find_first_of(",\"\n/")  != std::string::npos)
+    r.fail(n["label"], "label must be non-empty, without commas, quotes, slashes or line breaks");
   if (static_cast<int>(static_cast<bool>(n["clutter"])) + static_cast<bool>(n["pick_place"]) + static_cast<bool>(n["file"]) != 1)
     r.fail(n, "group '" + g.label + "' needs exactly one of 'clutter', 'pick_place' and 'file'");
   if (n["clutter"]) {
@@ -61,13 +64,70 @@ ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::str
   return g;
 }
 
+
+const std::set<std::string>& experiment_keys() {
+  static const std::set<std::string> keys{"name",         "timeout", "trials", "planner_seeds", "execute", "groups",
+                                          "run_limit",    "memory_limit", "media", "media_video", "settle"};
+  return keys;
+}
+
+// Replaces top-level keys by "key=value" (the value parsed as YAML).
+void apply_overrides(YAML::Node root, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) {
+    const size_t eq = o.find('=');
+    const std::string where = "--set " + o;
+    if (eq == std::string::npos || eq == 0) throw InputError(where + ": expected key=value");
+    const std::string key = o.substr(0, eq);
+    if (!experiment_keys().count(key)) throw InputError(where + ": unknown key '" + key + "'");
+    root[key] = parse_yaml(o.substr(eq + 1), where);
+  }
+}
+
+std::string emit(const YAML::Node& n) {
+  YAML::Emitter out;
+  out << n;
+  return std::string(out.c_str()) + "\n";
+}
+
+Media media_of(const YamlReader& r, const YAML::Node& n) {
+  const std::string m = r.text(n, "media");
+  if (m == "none") return Media::None;
+  if (m == "failures") return Media::Failures;
+  if (m == "all") return Media::All;
+  r.fail(n, "media must be none, failures or all, got '" + m + "'");
+}
+
 }  // namespace
 
-Experiment load_experiment_string(const std::string& yaml, const std::string& source_name, const std::string& base_dir) {
-  const YAML::Node root = parse_yaml(yaml, source_name);
+std::vector<RunSpec> list_runs(const Experiment& e) {
+  std::vector<RunSpec> out;
+  for (const ProblemGroup& g : e.groups) {
+    const bool generated = g.source != ProblemGroup::Source::File;
+    const std::vector<uint64_t> scene_seeds = generated ? g.scene_seeds : std::vector<uint64_t>{0};
+    std::map<std::string, int> seen;
+    for (uint64_t scene_seed : scene_seeds)
+      for (uint64_t planner_seed : e.planner_seeds) {
+        RunSpec s;
+        s.index = static_cast<int>(out.size());
+        s.group = &g;
+        s.scene_seed = scene_seed;
+        s.planner_seed = planner_seed;
+        s.id = g.label + "/scene" + std::to_string(scene_seed) + "/seed" + std::to_string(planner_seed);
+        const int repeat = seen[s.id]++;
+        if (repeat > 0) s.id += '#' + std::to_string(repeat);
+        out.push_back(s);
+      }
+  }
+  return out;
+}
+
+Experiment load_experiment_string(const std::string& yaml, const std::string& source_name, const std::string& base_dir,
+                                  const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_yaml(yaml, source_name);
   YamlReader r(source_name);
   r.require_map(root, "an experiment");
-  r.check_keys(root, {"name", "timeout", "trials", "planner_seeds", "execute", "groups"}, "the experiment");
+  apply_overrides(root, overrides);
+  r.check_keys(root, experiment_keys(), "the experiment");
   Experiment e;
   e.source = source_name;
   if (!root["name"]) r.fail(root, "the experiment needs a name");
@@ -80,8 +140,23 @@ Experiment load_experiment_string(const std::string& yaml, const std::string& so
     e.trials = r.integer(root["trials"], "trials");
     if (e.trials < 1) r.fail(root["trials"], "trials must be at least 1");
   }
+  e.run_limit = 3 * e.timeout + 60;
+  if (root["run_limit"]) {
+    e.run_limit = r.number(root["run_limit"], "run_limit");
+    if (e.run_limit <= 0) r.fail(root["run_limit"], "run_limit must be positive (seconds)");
+  }
+  if (root["memory_limit"]) {
+    e.memory_limit_mb = r.integer(root["memory_limit"], "memory_limit");
+    if (e.memory_limit_mb < 64) r.fail(root["memory_limit"], "memory_limit is in MB and must be at least 64");
+  }
+  if (root["media"]) e.media = media_of(r, root["media"]);
+  if (root["media_video"]) e.media_video = r.boolean(root["media_video"], "media_video");
   if (root["planner_seeds"]) e.planner_seeds = seeds(r, root["planner_seeds"], "planner_seeds");
   if (root["execute"]) e.execute = r.boolean(root["execute"], "execute");
+  if (root["settle"]) {
+    e.settle = r.number(root["settle"], "settle");
+    if (e.settle < 0) r.fail(root["settle"], "settle must be >= 0 (simulated seconds)");
+  }
   if (!root["groups"]) r.fail(root, "the experiment needs groups");
   r.require_sequence(root["groups"], "groups");
   for (const auto& g : root["groups"]) {
@@ -90,15 +165,20 @@ Experiment load_experiment_string(const std::string& yaml, const std::string& so
       if (e.groups[k].label == e.groups.back().label) r.fail(g, "duplicate group label '" + e.groups.back().label + "'");
   }
   if (e.groups.empty()) r.fail(root["groups"], "groups must not be empty");
+  e.config_as_run = emit(root);
+  YAML::Node deciding = YAML::Clone(root);
+  deciding.remove("media");
+  deciding.remove("media_video");
+  e.config_hash = fnv1a64_fingerprint(emit(deciding));
   return e;
 }
 
-Experiment load_experiment_file(const std::string& path) {
+Experiment load_experiment_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open experiment file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return load_experiment_string(buffer.str(), path, fs::path(path).parent_path().string());
+  return load_experiment_string(buffer.str(), path, fs::path(path).parent_path().string(), overrides);
 }
 
 }  // namespace htamp::harness

@@ -3,8 +3,12 @@
 //
 //   name: clutter
 //   timeout: 60                    # s of planning per run
+//   run_limit: 180                 # wall s per run, planning and execution (its process is killed after)
+//   memory_limit: 4096             # MB of address space per run
+//   media: failures                # contact sheets of failed runs (all, none); media_video: true adds MP4s
 //   planner_seeds: [1, 2, 3]       # or one integer; every problem is planned once per seed
 //   execute: true                  # run every plan in MuJoCo: success is the physics verdict
+//   settle: 1.0                    # simulated s after the last step before the verdict
 //   groups:
 //     - label: clutter-15
 //       clutter: {objects: 15, seeds: [1, 2, 3, 4, 5]}   # generated scenes (scene/clutter.h)
@@ -37,19 +41,38 @@ struct ProblemGroup {
   SourceLocation where;                // the group's entry in the config, for messages
 };
 
+enum class Media { None, Failures, All };
+
 struct Experiment {
   std::string name;
   std::string source;                  // the config file
   double timeout = 60;                 // s of planning per run
+  double run_limit = 0;                // wall s per run process, planning and execution (default: 3 timeout + 60)
+  long memory_limit_mb = 4096;         // address space per run process, MB
+  Media media = Media::None;           // which runs get a contact sheet in media/
+  bool media_video = false;            // ... and an MP4
   int trials = 5;                      // HTAMP restarts per run
   std::vector<uint64_t> planner_seeds{1};
   bool execute = true;
+  double settle = 1.0;                 // simulated s after the plan's last step, before the verdict
   std::vector<ProblemGroup> groups;
+  std::string config_as_run;           // the YAML after --set overrides, comments dropped
+  std::string config_hash;             // FNV-1a of config_as_run without the media keys: which runs belong together
 };
 
+// The runs of an experiment, in order: every group, every scene seed, every planner seed.
+struct RunSpec {
+  int index = 0;                       // position in the list
+  const ProblemGroup* group = nullptr;
+  uint64_t scene_seed = 0, planner_seed = 0;
+  std::string id;                      // "<label>/scene<S>/seed<P>", "#k" added for the k-th repeat
+};
+std::vector<RunSpec> list_runs(const Experiment& experiment);
+
 // Throws InputError with file:line:column for malformed YAML, unknown keys, wrong types or values.
-Experiment load_experiment_file(const std::string& path);
+// `overrides` are "key=value" (value in YAML, e.g. "planner_seeds=[1,2]") replacing top-level keys.
+Experiment load_experiment_file(const std::string& path, const std::vector<std::string>& overrides = {});
 Experiment load_experiment_string(const std::string& yaml, const std::string& source_name,
-                                  const std::string& base_dir = ".");
+                                  const std::string& base_dir = ".", const std::vector<std::string>& overrides = {});
 
 }  // namespace htamp::harness

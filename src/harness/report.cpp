@@ -1,7 +1,10 @@
 #include "harness/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
+#include <tuple>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -12,12 +15,7 @@ namespace htamp::harness {
 
 namespace {
 
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+double median_of(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -33,6 +31,23 @@ std::string speedup_cell(double paper_seconds, double our_seconds) {
 }
 
 }  // namespace
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(at));
+  const size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::pair<double, double> wilson_interval(int successes, int n) {
+  if (n <= 0) return {0, 1};
+  const double z = 1.959963984540054, p = static_cast<double>(successes) / n, z2n = z * z / n;
+  const double center = (p + z2n / 2) / (1 + z2n);
+  const double half = z / (1 + z2n) * std::sqrt(p * (1 - p) / n + z2n / (4.0 * n));
+  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+}
 
 std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
   std::vector<GroupSummary> out;
@@ -78,14 +93,20 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
                       &g.mean_spatial, &g.mean_manipulation})
       *m /= n;
     g.median_total = median_of(totals);
+    g.q1_total = quantile(totals, 0.25);
+    g.q3_total = quantile(totals, 0.75);
+    std::tie(g.wilson_low, g.wilson_high) = wilson_interval(g.successes, g.runs);
     g.max_total = *std::max_element(totals.begin(), totals.end());
     g.median_plan_length = median_of(lengths);
   }
   return out;
 }
 
-std::string markdown_report(const std::vector<RunRecord>& runs, const std::string& title) {
+std::string markdown_report(const std::vector<RunRecord>& runs, const std::string& title, const ReportOptions& options) {
   std::vector<GroupSummary> groups = summarize(runs);
+  // A wall-clock figure, or "-" in a report meant to compare runs.
+  auto t = [&](const char* f, double v) { return options.times ? fmt(f, v) : std::string("-"); };
+  auto speedup = [&](double paper, double ours) { return options.times ? speedup_cell(paper, ours) : std::string("-"); };
   std::ostringstream md;
   md << "# " << title << "\n\n"
      << "Success = the plan, run in MuJoCo, leaves every goal literal true and no collateral damage (the\n"
@@ -111,10 +132,10 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
       if (!p) continue;
       md << "| " << g.label << " | " << g.runs << " | " << success_cell(g) << " | " << fmt("%.0f", p->success_htamp)
          << " | " << fmt("%.0f", p->success_ap1) << " | " << fmt("%.0f", p->success_ap2) << " | "
-         << fmt("%.3f", g.mean_total) << " | " << fmt("%.3f", g.median_total) << " | " << fmt("%.3f", g.max_total)
+         << t("%.3f", g.mean_total) << " | " << t("%.3f", g.median_total) << " | " << t("%.3f", g.max_total)
          << " | " << fmt("%.1f", p->time_htamp) << " | " << fmt("%.0f", p->time_ap1) << " | "
          << fmt("%.1f", p->time_ap2) << " | "
-         << speedup_cell(p->time_htamp, g.mean_total) << " |\n";
+         << speedup(p->time_htamp, g.mean_total) << " |\n";
     }
     md << "\n## Table 2: where the planning time goes (mean per run, s)\n\n"
        << "| problem | task search ours | geometric reasoning ours (reach / spatial / manip) | paper reach + spatial + manip | motion planning ours | paper motion |\n"
@@ -122,14 +143,14 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
     for (const GroupSummary& g : groups) {
       auto p = paper_clutter_row(g.objects);
       if (!p) continue;
-      std::string parts = g.mean_reachability + g.mean_spatial + g.mean_manipulation > 0
+      std::string parts = options.times && g.mean_reachability + g.mean_spatial + g.mean_manipulation > 0
                               ? " (" + fmt("%.3f", g.mean_reachability) + " / " + fmt("%.3f", g.mean_spatial) + " / " +
                                     fmt("%.3f", g.mean_manipulation) + ")"
                               : "";
-      md << "| " << g.label << " | " << fmt("%.3f", g.mean_task) << " | " << fmt("%.3f", g.mean_reasoning) << parts
+      md << "| " << g.label << " | " << t("%.3f", g.mean_task) << " | " << t("%.3f", g.mean_reasoning) << parts
          << " | " << fmt("%.2f", p->reachability) << " + " << fmt("%.2f", p->spatial) << " + "
          << fmt("%.2f", p->manipulation) << " = " << fmt("%.2f", p->reachability + p->spatial + p->manipulation)
-         << " | " << fmt("%.3f", g.mean_motion) << " | " << fmt("%.2f", p->motion) << " |\n";
+         << " | " << t("%.3f", g.mean_motion) << " | " << fmt("%.2f", p->motion) << " |\n";
     }
     md << "\n";
   }
@@ -142,8 +163,8 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
        << "|---|---|---|---|---|---|---|\n";
     for (const GroupSummary& g : groups) {
       if (paper_clutter_row(g.objects)) continue;
-      md << "| " << g.label << " | " << g.runs << " | " << success_cell(g) << " | " << fmt("%.3f", g.mean_total)
-         << " | " << fmt("%.3f", g.median_total) << " | " << fmt("%.3f", g.max_total) << " | "
+      md << "| " << g.label << " | " << g.runs << " | " << success_cell(g) << " | " << t("%.3f", g.mean_total)
+         << " | " << t("%.3f", g.median_total) << " | " << t("%.3f", g.max_total) << " | "
          << fmt("%.0f", g.median_plan_length) << " |\n";
     }
     bool tray_shelf = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) {
@@ -157,12 +178,37 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
   bool deterministic = std::all_of(groups.begin(), groups.end(), [](const GroupSummary& g) { return g.deterministic; });
   int repeated = std::accumulate(groups.begin(), groups.end(), 0,
                                  [](int n, const GroupSummary& g) { return n + g.repeated_pairs; });
+  for (const std::string& f : options.figures) md << "![" << f << "](" << f << ")\n\n";
   md << "Determinism: "
      << (!deterministic ? "**some repeated (scene, seed) pairs gave different plans.**"
          : repeated > 0 ? "every repeated (scene, seed) pair gave the same plan (" + std::to_string(repeated) + " repeats)."
                         : "no (scene, seed) pair was planned twice in these runs.")
      << "\n";
   return md.str();
+}
+
+std::string summary_json(const std::vector<RunRecord>& runs, const std::string& title) {
+  nlohmann::json groups = nlohmann::json::array();
+  for (const GroupSummary& g : summarize(runs)) {
+    std::vector<double> totals;
+    for (const RunRecord& r : runs)
+      if (r.label == g.label) totals.push_back(r.t_total);
+    nlohmann::json j{{"label", g.label},          {"objects", g.objects},         {"runs", g.runs},
+                     {"planned", g.planned},      {"successes", g.successes},     {"success_rate", g.success_rate},
+                     {"wilson_low", g.wilson_low}, {"wilson_high", g.wilson_high}, {"median_total", g.median_total},
+                     {"q1_total", g.q1_total},    {"q3_total", g.q3_total},       {"mean_total", g.mean_total},
+                     {"t_total", totals},         {"mean_task", g.mean_task},     {"mean_reasoning", g.mean_reasoning},
+                     {"mean_motion", g.mean_motion}, {"mean_reachability", g.mean_reachability},
+                     {"mean_spatial", g.mean_spatial}, {"mean_manipulation", g.mean_manipulation}};
+    if (auto p = paper_clutter_row(g.objects))
+      j["paper"] = {{"success_htamp", p->success_htamp / 100}, {"success_ap1", p->success_ap1 / 100},
+                    {"success_ap2", p->success_ap2 / 100},     {"time_htamp", p->time_htamp},
+                    {"time_ap1", p->time_ap1},                 {"time_ap2", p->time_ap2},
+                    {"reachability", p->reachability},         {"spatial", p->spatial},
+                    {"manipulation", p->manipulation},         {"motion", p->motion}};
+    groups.push_back(j);
+  }
+  return nlohmann::json{{"title", title}, {"groups", groups}}.dump(2) + "\n";
 }
 
 }  // namespace htamp::harness

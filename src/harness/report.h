@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/run_record.h"
@@ -20,6 +21,8 @@ struct GroupSummary {
   double success_rate = 0;      // successes / runs
   // Planning time over all runs (a failed run counts with the time it took), s.
   double mean_total = 0, median_total = 0, max_total = 0;
+  double q1_total = 0, q3_total = 0;  // quartiles
+  double wilson_low = 0, wilson_high = 0;  // 95 % Wilson score interval of the success rate
   double mean_task = 0, mean_reasoning = 0, mean_motion = 0;
   double mean_reachability = 0, mean_spatial = 0, mean_manipulation = 0;
   double median_plan_length = 0;
@@ -30,7 +33,20 @@ struct GroupSummary {
 // Groups in order of first appearance.
 std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs);
 
+// The 95 % Wilson score interval [low, high] of `successes` out of `n` (z = 1.96); [0, 1] for n = 0.
+std::pair<double, double> wilson_interval(int successes, int n);
+// The q-quantile (0..1) by linear interpolation between order statistics; 0 for no values.
+double quantile(std::vector<double> values, double q);
+
+struct ReportOptions {
+  bool times = true;            // false: every wall-clock figure reads "-" (reports of equal runs are equal)
+  std::vector<std::string> figures;  // image files beside report.md to embed
+};
+
 // The Markdown report: a header naming the experiment, then the tables.
-std::string markdown_report(const std::vector<RunRecord>& runs, const std::string& title);
+std::string markdown_report(const std::vector<RunRecord>& runs, const std::string& title, const ReportOptions& options = {});
+
+// What the figures show, per group, with the paper's numbers where it has them (JSON for the plotter).
+std::string summary_json(const std::vector<RunRecord>& runs, const std::string& title);
 
 }  // namespace htamp::harness

@@ -1,17 +1,30 @@
 #include "harness/sweep.h"
 
+#include <poll.h>
+
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <ostream>
+#include <set>
 
 #include "core/error.h"
+#include "harness/child_process.h"
+#include "harness/first_failing_step.h"
+#include "harness/manifest.h"
+#include "harness/progress.h"
 #include "harness/report.h"
+#include "harness/report_files.h"
+#include "render/frame_recorder.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
-#include "sim/plan_json.h"
 #include "sim/pick_place.h"
+#include "sim/plan_json.h"
 #include "sim/plan_runner.h"
 #include "tamp/htamp_planner.h"
 
@@ -30,124 +43,330 @@ std::string verdict_message(const sim::Verdict& v) {
   return "";
 }
 
-void run_one(const Experiment& e, const ProblemGroup& g, const scene::Problem& problem, uint64_t scene_seed,
-             uint64_t planner_seed, const geometry::RobotModel& robot, const SweepOptions& options, RunRecord& r) {
-  tamp::HtampOptions o;
-  o.seed = planner_seed;
-  o.timeout = e.timeout;
-  o.max_trials = e.trials;
-  const tamp::HtampResult result = tamp::solve_htamp(problem, robot, o);
-  r.planner = tamp::status_name(result.status);
-  r.trials = result.trials;
-  r.evaluated = result.evaluated;
-  r.t_total = result.times.total;
-  r.t_grounding = result.times.grounding;
-  r.t_task = result.times.task;
-  r.t_reasoning = result.times.reasoning;
-  r.t_motion = result.times.motion;
-  r.t_reachability = result.times.reachability;
-  r.t_spatial = result.times.spatial;
-  r.t_manipulation = result.times.manipulation;
-  r.message = result.message;
-  if (result.status != tamp::HtampResult::Status::Solved) return;
-  r.plan_length = static_cast<int>(result.plan.size());
-  r.plan_hash = plan_hash(result.plan);
-  if (!options.out_dir.empty()) {
-    fs::create_directories(fs::path(options.out_dir) / "plans");
-    sim::write_plan_file(result.hybrid, (fs::path(options.out_dir) / "plans" /
-                                         (g.label + "-scene" + std::to_string(scene_seed) + "-seed" +
-                                          std::to_string(planner_seed) + ".json"))
-                                            .string());
+// "pick-place/scene1/seed1#2" -> "pick-place-scene1-seed1-repeat2": a file name.
+std::string file_stem(const std::string& run_id) {
+  std::string s;
+  for (char c : run_id) s += c == '/' ? "-" : c == '#' ? "-repeat" : std::string(1, c);
+  return s;
+}
+
+scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, int& objects) {
+  if (g.source == ProblemGroup::Source::Clutter) {
+    scene::ClutterParams params;
+    params.objects = g.clutter_objects;
+    params.seed = scene_seed;
+    objects = g.clutter_objects;
+    return scene::generate_clutter(params).problem;
   }
-  if (!e.execute) {
-    r.success = true;
-    return;
-  }
+  scene::Problem p = g.source == ProblemGroup::Source::PickPlace ? sim::make_pick_place_scene(scene_seed).problem
+                                                                 : scene::load_problem_file(g.file);
+  objects = static_cast<int>(p.movable.size());
+  return p;
+}
+
+render::RecordingOptions media_options(const scene::Problem& problem, const std::string& stem, const std::string& out_dir,
+                                       bool video) {
+  render::RecordingOptions o;
+  fs::create_directories(fs::path(out_dir) / "media");
+  o.contact_sheet_path = (fs::path(out_dir) / "media" / (stem + ".png")).string();
+  if (video) o.video_path = (fs::path(out_dir) / "media" / (stem + ".mp4")).string();
+  o.target.lookat[0] = problem.table.center.x();
+  o.target.lookat[1] = problem.table.center.y();
+  o.target.lookat[2] = problem.table.top_z;
+  o.target.half_extent = 0.5 * std::max(problem.table.size.x(), problem.table.size.y());
+  return o;
+}
+
+void execute(const Experiment& e, const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& stem,
+             const std::string& out_dir, RunRecord& r) {
+  const bool record_all = e.media == Media::All && !out_dir.empty();
   auto t0 = std::chrono::steady_clock::now();
-  sim::PlanRunner runner(problem, sim::RunOptions{});
-  const sim::Verdict v = runner.run(result.hybrid, g.label);
+  sim::RunOptions physics;
+  physics.execution.settle_time = e.settle;
+  sim::PlanRunner runner(problem, physics);
+  std::unique_ptr<render::FrameRecorder> recorder;
+  if (record_all) recorder = std::make_unique<render::FrameRecorder>(runner.model(), media_options(problem, stem, out_dir, e.media_video));
+  FirstFailingStep watch(plan, problem, runner.scene().index, physics.thresholds, recorder.get());
+  const sim::Verdict v = runner.run(plan, r.run_id, &watch);
+  if (recorder) recorder->finish();
   r.t_execute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.sim_time = v.sim_time;
   r.physics = v.success() ? "success" : "failure";
   r.success = v.success();
+  r.first_failing_step = watch.found();
+  r.verdict_json = sim::verdict_to_json(v);
   if (!v.success()) r.message = verdict_message(v);
+  if (!v.success() && e.media == Media::Failures && !out_dir.empty()) {
+    // The simulation is deterministic: running the plan again with a camera shows what the verdict judged.
+    sim::PlanRunner again(problem, physics);
+    render::FrameRecorder rec(again.model(), media_options(problem, stem, out_dir, e.media_video));
+    again.run(plan, r.run_id, &rec);
+    rec.finish();
+  }
+}
+
+RunRecord blank_record(const Experiment& e, const RunSpec& spec) {
+  RunRecord r;
+  r.experiment = e.name;
+  r.label = spec.group->label;
+  r.scene_seed = spec.scene_seed;
+  r.planner_seed = spec.planner_seed;
+  r.run_id = spec.id;
+  r.run_index = spec.index;
+  r.config_hash = e.config_hash;
+  r.planner = "error";
+  r.physics = "not-run";
+  if (spec.group->source == ProblemGroup::Source::Clutter) r.objects = spec.group->clutter_objects;
+  return r;
 }
 
 }  // namespace
 
-SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robot, const SweepOptions& options) {
+RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::RobotModel& robot, const std::string& out_dir,
+                  const std::function<void(const RunRecord&)>& executing) {
+  RunRecord r = blank_record(e, spec);
+  try {
+    const scene::Problem problem = make_problem(*spec.group, spec.scene_seed, r.objects);
+    r.problem = problem.name;
+    tamp::HtampOptions o;
+    o.seed = spec.planner_seed;
+    o.timeout = e.timeout;
+    o.max_trials = e.trials;
+    const tamp::HtampResult result = tamp::solve_htamp(problem, robot, o);
+    r.planner = tamp::status_name(result.status);
+    r.trials = result.trials;
+    r.evaluated = result.evaluated;
+    r.t_total = result.times.total;
+    r.t_grounding = result.times.grounding;
+    r.t_task = result.times.task;
+    r.t_reasoning = result.times.reasoning;
+    r.t_motion = result.times.motion;
+    r.t_reachability = result.times.reachability;
+    r.t_spatial = result.times.spatial;
+    r.t_manipulation = result.times.manipulation;
+    r.message = result.message;
+    if (result.status != tamp::HtampResult::Status::Solved) return r;
+    r.plan_length = static_cast<int>(result.plan.size());
+    r.plan_hash = plan_hash(result.plan);
+    const std::string stem = file_stem(spec.id);
+    if (!out_dir.empty()) {
+      fs::create_directories(fs::path(out_dir) / "plans");
+      const fs::path file = fs::path(out_dir) / "plans" / (stem + ".json");
+      sim::write_plan_file(result.hybrid, file.string() + ".tmp");
+      fs::rename(file.string() + ".tmp", file);
+    }
+    if (!e.execute) {
+      r.success = true;
+      return r;
+    }
+    if (executing) executing(r);
+    execute(e, problem, result.hybrid, stem, out_dir, r);
+  } catch (const std::bad_alloc&) {
+    throw;  // the run's process reports it as out of memory
+  } catch (const std::exception& ex) {  // InputError and anything else: recorded, and on to the next run
+    r.message = ex.what();
+  }
+  return r;
+}
+
+std::vector<RunSpec> select_runs(const Experiment& e, const SweepOptions& options) {
   for (const std::string& label : options.only) {
     bool known = false;
     for (const ProblemGroup& g : e.groups) known = known || g.label == label;
     if (!known) throw InputError(SourceLocation{e.source, 0, 0}, "no group labelled '" + label + "'");
   }
-  std::unique_ptr<std::ofstream> csv;
-  if (!options.out_dir.empty()) {
-    fs::create_directories(options.out_dir);
-    csv = std::make_unique<std::ofstream>(fs::path(options.out_dir) / "runs.csv");
-    write_run_csv_header(*csv);
-  }
-  SweepResult out;
-  for (const ProblemGroup& g : e.groups) {
-    if (!options.only.empty() && std::find(options.only.begin(), options.only.end(), g.label) == options.only.end())
+  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
+    throw InputError("--shard K/N needs 1 <= K <= N, got " + std::to_string(options.shard) + "/" +
+                     std::to_string(options.shards));
+  std::vector<RunSpec> out;
+  for (const RunSpec& s : list_runs(e)) {
+    if (!options.only.empty() &&
+        std::find(options.only.begin(), options.only.end(), s.group->label) == options.only.end())
       continue;
-    const bool generated = g.source != ProblemGroup::Source::File;
-    const std::vector<uint64_t> scene_seeds = generated ? g.scene_seeds : std::vector<uint64_t>{0};
-    int group_runs = 0, group_successes = 0;
-    for (uint64_t scene_seed : scene_seeds) {
-      for (uint64_t planner_seed : e.planner_seeds) {
-        RunRecord r;
-        r.experiment = e.name;
-        r.label = g.label;
-        r.scene_seed = scene_seed;
-        r.planner_seed = planner_seed;
-        r.planner = "error";
-        r.physics = "not-run";
-        try {
-          scene::Problem problem;
-          if (g.source == ProblemGroup::Source::Clutter) {
-            scene::ClutterParams params;
-            params.objects = g.clutter_objects;
-            params.seed = scene_seed;
-            problem = scene::generate_clutter(params).problem;
-            r.objects = g.clutter_objects;
-          } else if (g.source == ProblemGroup::Source::PickPlace) {
-            problem = sim::make_pick_place_scene(scene_seed).problem;
-            r.objects = static_cast<int>(problem.movable.size());
-          } else {
-            problem = scene::load_problem_file(g.file);
-            r.objects = static_cast<int>(problem.movable.size());
-          }
-          r.problem = problem.name;
-          run_one(e, g, problem, scene_seed, planner_seed, robot, options, r);
-        } catch (const std::exception& ex) {  // InputError and anything else: recorded, and on to the next run
-          r.message = ex.what();
-        }
-        ++group_runs;
-        group_successes += r.success;
-        if (csv) write_run_csv_row(*csv, r);
-        if (options.progress)
-          *options.progress << g.label << " scene " << scene_seed << " seed " << planner_seed << ": " << r.planner
-                            << ", physics " << r.physics << ", " << r.t_total << " s"
-                            << (r.message.empty() ? "" : " (" + r.message + ")") << std::endl;
-        out.runs.push_back(std::move(r));
+    if (s.index % options.shards != options.shard - 1) continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
+namespace {
+
+// One run's process as the sweep sees it.
+struct Running {
+  RunSpec spec;
+  std::unique_ptr<ChildProcess> child;
+  RunRecord latest;               // the record as far as the run got
+  bool executing = false, done = false;
+  double next_heartbeat = 0;
+};
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGSEGV: return "SIGSEGV";
+    case SIGABRT: return "SIGABRT";
+    case SIGKILL: return "SIGKILL";
+    case SIGBUS: return "SIGBUS";
+    case SIGFPE: return "SIGFPE";
+    case SIGILL: return "SIGILL";
+    default: return "a signal";
+  }
+}
+
+// The record of a run whose process ended: what it sent, or why it sent nothing more.
+RunRecord finish(const Experiment& e, Running& run, const ProcessEnd& end) {
+  RunRecord r = run.latest;
+  r.t_wall = end.wall_seconds;
+  r.peak_rss_mb = end.peak_rss_mb;
+  if (run.done && end.how == ProcessEnd::How::Exited && end.code == 0) return r;
+  const char* stage = run.executing ? "executing" : "planning";
+  std::string& outcome = run.executing ? r.physics : r.planner;
+  r.success = false;
+  if (end.how == ProcessEnd::How::KilledAtLimit) {
+    outcome = "timeout";
+    char limit[96];
+    std::snprintf(limit, sizeof limit, "wall-clock limit of %g s (planning and execution) reached while ", e.run_limit);
+    r.message = limit;
+    r.message += stage;
+  } else if (end.how == ProcessEnd::How::Exited && end.code == kChildOutOfMemory) {
+    outcome = "out-of-memory";
+    r.message = "out of memory (limit " + std::to_string(e.memory_limit_mb) + " MB) while " + stage;
+  } else if (end.how == ProcessEnd::How::Signalled) {
+    outcome = end.code == SIGKILL ? "out-of-memory" : "crash";
+    r.message = std::string("killed by ") + signal_name(end.code) + " (" + std::to_string(end.code) + ") while " +
+                stage + (end.code == SIGKILL ? " (the kernel's out-of-memory killer?)" : "");
+  } else {
+    outcome = "crash";
+    r.message = "the run's process exited with code " + std::to_string(end.code) + " while " + stage;
+  }
+  return r;
+}
+
+void check_groups(const Experiment& e, SweepResult& out) {
+  for (const ProblemGroup& g : e.groups) {
+    if (!g.require) continue;
+    int runs = 0, successes = 0;
+    for (const RunRecord& r : out.runs)
+      if (r.label == g.label) {
+        ++runs;
+        successes += r.success;
       }
-    }
-    if (g.require) {
-      GroupCheck c;
-      c.label = g.label;
-      c.required = *g.require;
-      c.achieved = group_runs ? static_cast<double>(group_successes) / group_runs : 0;
-      c.met = c.achieved + 1e-12 >= c.required;
-      out.checks.push_back(c);
-    }
+    if (runs == 0) continue;  // not run here (--only, another shard)
+    GroupCheck c;
+    c.label = g.label;
+    c.required = *g.require;
+    c.achieved = static_cast<double>(successes) / runs;
+    c.met = c.achieved + 1e-12 >= c.required;
+    out.checks.push_back(c);
   }
   for (const GroupSummary& g : summarize(out.runs))
     if (!g.deterministic) out.nondeterministic.push_back(g.label);
+}
+
+}  // namespace
+
+SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robot, const SweepOptions& options) {
+  const std::vector<RunSpec> selected = select_runs(e, options);
+  if (options.jobs < 1) throw InputError("--jobs must be at least 1");
+  std::unique_ptr<RunsFolder> folder;
+  SweepResult out;
+  std::set<std::string> done_ids;
   if (!options.out_dir.empty()) {
-    std::ofstream md(fs::path(options.out_dir) / "report.md");
-    md << markdown_report(out.runs, "Experiment " + e.name + " (" + e.source + ")");
+    folder = std::make_unique<RunsFolder>(options.out_dir, options.existing, e.config_hash);
+    write_manifest(folder->path("manifest.json"), e, options);
+    for (const RunRecord& r : folder->previous()) {
+      out.runs.push_back(r);
+      done_ids.insert(r.run_id);
+    }
+    out.resumed = static_cast<int>(out.runs.size());
   }
+  std::vector<RunSpec> todo;
+  for (const RunSpec& s : selected)
+    if (!done_ids.count(s.id)) todo.push_back(s);
+
+  SweepProgress progress(options.progress, options.progress_on_terminal, static_cast<int>(todo.size()));
+  if (folder && folder->dropped_torn_row()) progress.note("resume: dropped a torn last row of runs.csv");
+  if (out.resumed) progress.note("resume: " + std::to_string(out.resumed) + " runs already done, " + std::to_string(todo.size()) + " to go");
+  const ProcessLimits limits{e.run_limit, e.memory_limit_mb};
+  std::vector<std::unique_ptr<Running>> running;
+  size_t next = 0;
+  auto stopping = [&] { return options.stop && *options.stop; };
+  while (!stopping() && (next < todo.size() || !running.empty())) {
+    while (running.size() < static_cast<size_t>(options.jobs) && next < todo.size()) {
+      auto run = std::make_unique<Running>();
+      run->spec = todo[next++];
+      run->latest = blank_record(e, run->spec);
+      run->next_heartbeat = options.heartbeat_seconds;
+      const RunSpec spec = run->spec;
+      run->child = std::make_unique<ChildProcess>(
+          [&e, spec, &robot, &options](int fd) {
+            auto message = [&](const char* stage, const RunRecord& r) {
+              RunRecord named = r;  // the run's identity comes from the sweep, whatever the work filled in
+              const RunRecord blank = blank_record(e, spec);
+              named.experiment = blank.experiment;
+              named.label = blank.label;
+              named.scene_seed = blank.scene_seed;
+              named.planner_seed = blank.planner_seed;
+              named.run_id = blank.run_id;
+              named.run_index = blank.run_index;
+              named.config_hash = blank.config_hash;
+              nlohmann::json j = nlohmann::json::parse(run_json_line(named));
+              j["stage"] = stage;
+              send_to_parent(fd, j.dump());
+            };
+            auto executing = [&](const RunRecord& planned) { message("executing", planned); };
+            message("done", options.work ? options.work(spec, executing)
+                                         : run_one(e, spec, robot, options.out_dir, executing));
+          },
+          limits);
+      running.push_back(std::move(run));
+    }
+    std::vector<pollfd> fds;
+    for (const auto& run : running)
+      if (run->child->fd() >= 0) fds.push_back(pollfd{run->child->fd(), POLLIN, 0});
+    ::poll(fds.data(), fds.size(), 100);
+    for (size_t k = 0; k < running.size();) {
+      Running& run = *running[k];
+      std::vector<std::string> lines;
+      const bool open = run.child->read_lines(lines);
+      for (const std::string& line : lines) {
+        const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_discarded() || !j.contains("stage")) continue;
+        run.latest = run_from_json_line(line, run.spec.id);
+        run.executing = j["stage"] == "executing" || run.executing;
+        run.done = j["stage"] == "done";
+      }
+      const bool over = open && !run.done && run.child->over_limit();
+      if (over) run.child->kill(true);
+      if (open && !over) {
+        if (run.child->elapsed() > run.next_heartbeat) {
+          progress.heartbeat(run.spec.id + ": " + (run.executing ? "executing" : "planning") + " for " +
+                             SweepProgress::clock(run.child->elapsed()));
+          run.next_heartbeat += options.heartbeat_seconds;
+        }
+        ++k;
+        continue;
+      }
+      const RunRecord r = finish(e, run, run.child->wait());
+      if (folder) folder->append(r);
+      progress.finished(r);
+      out.runs.push_back(r);
+      running.erase(running.begin() + static_cast<long>(k));
+    }
+  }
+  if (stopping() || next < todo.size()) {
+    out.interrupted = true;
+    for (auto& run : running) run->child->kill(false);  // their runs are not recorded: --resume does them
+    for (auto& run : running) run->child->wait();
+    progress.note("interrupted: " + std::to_string(out.runs.size()) + " runs recorded; --resume continues");
+  }
+  progress.done();
+  std::stable_sort(out.runs.begin(), out.runs.end(),
+                   [](const RunRecord& a, const RunRecord& b) { return a.run_index < b.run_index; });
+  if (folder) {
+    if (!out.interrupted) folder->rewrite(out.runs);
+    write_report_files(options.out_dir, out.runs, "Experiment " + e.name + " (" + e.source + ")", options.progress);
+  }
+  check_groups(e, out);
   return out;
 }
 

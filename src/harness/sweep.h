@@ -1,8 +1,11 @@
 // Runs an experiment: every problem of every group with every planner seed, through HTAMP and, when the
-// experiment says so, through MuJoCo. Each run is written to runs.csv as soon as it ends; one failing run
-// (bad problem file, planner error) is recorded and the sweep goes on.
+// experiment says so, through MuJoCo. Each run is its own process with the experiment's wall-clock and
+// memory limits, up to `jobs` at a time; a crash, hang or out-of-memory is that run's recorded outcome and
+// the sweep goes on. Each run is written to the output folder as soon as it ends (runs_folder.h).
 #pragma once
 
+#include <csignal>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -10,13 +13,25 @@
 #include "geometry/robot_model.h"
 #include "harness/experiment.h"
 #include "harness/run_record.h"
+#include "harness/runs_folder.h"
 
 namespace htamp::harness {
 
+// What a run's process does with a run; told `executing` when planning is over, with the record so far.
+using RunWork = std::function<RunRecord(const RunSpec& spec, const std::function<void(const RunRecord&)>& executing)>;
+
 struct SweepOptions {
-  std::string out_dir;                  // runs.csv, report.md and plans/ go here ("" : nowhere)
+  std::string out_dir;                  // runs.csv, runs.jsonl, manifest.json, report.md, plans/ ("": nowhere)
+  ExistingOutput existing = ExistingOutput::Refuse;
   std::vector<std::string> only;        // run only these group labels (empty: all)
-  std::ostream* progress = nullptr;     // one line per run
+  int jobs = 1;                         // runs at a time, each in its own process
+  int shard = 1, shards = 1;            // run only the runs whose index % shards == shard - 1
+  std::ostream* progress = nullptr;     // progress and heartbeats
+  bool progress_on_terminal = false;    // one updating line instead of one line per run
+  double heartbeat_seconds = 30;        // a line for a run still planning or executing after this long
+  const volatile std::sig_atomic_t* stop = nullptr;  // set (by a signal handler) to stop: the report covers what finished
+  std::string command_line;             // for the manifest
+  RunWork work;                         // empty: run_one (plan, write the plan, execute)
 };
 
 struct GroupCheck {
@@ -26,19 +41,29 @@ struct GroupCheck {
 };
 
 struct SweepResult {
-  std::vector<RunRecord> runs;
+  std::vector<RunRecord> runs;          // this sweep's rows (resumed ones included), in run order
   std::vector<GroupCheck> checks;       // groups with a `require`
   // Groups where a (scene, seed) pair planned twice gave two different plans.
   std::vector<std::string> nondeterministic;
+  bool interrupted = false;             // stopped before every run was done
+  int resumed = 0;                      // runs kept from an earlier invocation
   // The checks a sweep makes (CI): every required success rate reached, every repeated pair the same.
   bool checks_met() const {
     for (const GroupCheck& c : checks)
       if (!c.met) return false;
-    return nondeterministic.empty();
+    return nondeterministic.empty() && !interrupted;
   }
 };
 
-// Throws InputError for an unknown label in `only`.
+// The runs of this shard (and of `only`). Throws InputError for an unknown label in `only` or a bad shard.
+std::vector<RunSpec> select_runs(const Experiment& experiment, const SweepOptions& options);
+
+// Throws InputError for an unknown label, a bad shard, or an output folder it must not write to.
 SweepResult run_experiment(const Experiment& experiment, const geometry::RobotModel& robot, const SweepOptions& options);
+
+// One run in the calling process: plan, write the plan, execute, record (what a run's process does).
+// `stage` is told when planning is over and execution starts, with the record so far.
+RunRecord run_one(const Experiment& experiment, const RunSpec& spec, const geometry::RobotModel& robot,
+                  const std::string& out_dir, const std::function<void(const RunRecord&)>& executing);
 
 }  // namespace htamp::harness

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "harness/paper_results.h"
@@ -47,9 +48,7 @@ TEST(RunCsv, RoundTripKeepsEveryFieldEvenQuotedText) {
   std::string path = temp_path("roundtrip.csv");
   {
     std::ofstream out(path);
-    write_run_csv_header(out);
-    write_run_csv_row(out, r);
-    write_run_csv_row(out, run("tray", 9, 0, 1, true, 1.5));
+    out << run_csv_header() << run_csv_row(r) << run_csv_row(run("tray", 9, 0, 1, true, 1.5));
   }
   std::vector<RunRecord> back = read_run_csv(path);
   ASSERT_EQ(back.size(), 2u);
@@ -70,9 +69,7 @@ TEST(RunCsv, MalformedFilesNameTheLine) {
   std::string path = temp_path("bad.csv");
   {
     std::ofstream out(path);
-    write_run_csv_header(out);
-    write_run_csv_row(out, run("a", 15, 1, 1, true, 1));
-    out << "a,b,c\n";
+    out << run_csv_header() << run_csv_row(run("a", 15, 1, 1, true, 1)) << "a,b,c\n";
   }
   try {
     read_run_csv(path);
@@ -86,6 +83,35 @@ TEST(RunCsv, MalformedFilesNameTheLine) {
   }
   EXPECT_THROW(read_run_csv(path), InputError);
   std::remove(path.c_str());
+}
+
+TEST(Report, WilsonIntervalsAndQuartiles) {
+  // Wilson score interval, z = 1.96: 9/10 -> [0.596, 0.982], 0/5 -> [0, 0.434], 10/10 -> [0.722, 1].
+  auto [lo, hi] = wilson_interval(9, 10);
+  EXPECT_NEAR(lo, 0.5958, 1e-3);
+  EXPECT_NEAR(hi, 0.9821, 1e-3);
+  std::tie(lo, hi) = wilson_interval(0, 5);
+  EXPECT_DOUBLE_EQ(lo, 0);
+  EXPECT_NEAR(hi, 0.4345, 1e-3);
+  std::tie(lo, hi) = wilson_interval(10, 10);
+  EXPECT_NEAR(lo, 0.7225, 1e-3);
+  EXPECT_DOUBLE_EQ(hi, 1);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile({}, 0.5), 0);
+}
+
+TEST(Report, WithoutTimesEqualOutcomesGiveEqualReports) {
+  std::vector<RunRecord> a = {run("clutter-15", 15, 1, 1, true, 0.2), run("pp", 2, 1, 1, false, 0.4)};
+  std::vector<RunRecord> b = a;
+  b[0].t_total = 0.7;
+  b[1].t_reasoning = 3;
+  ReportOptions no_times;
+  no_times.times = false;
+  EXPECT_EQ(markdown_report(a, "t", no_times), markdown_report(b, "t", no_times));
+  EXPECT_NE(markdown_report(a, "t"), markdown_report(b, "t"));
+  b[1].success = true;
+  EXPECT_NE(markdown_report(a, "t", no_times), markdown_report(b, "t", no_times));
 }
 
 TEST(Report, SummaryCountsSuccessesAndTimes) {

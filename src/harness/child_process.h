@@ -1,0 +1,65 @@
+// A piece of work in its own process, so that a crash, a hang or an exhausted memory ends that piece and
+// not its caller: the child gets an address-space limit, dies with its parent, and talks back through a
+// pipe, one line per message; the parent enforces the wall-clock limit and learns how the child ended.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace htamp::harness {
+
+struct ProcessLimits {
+  double wall_seconds = 0;  // the parent kills the child after this long (0: no limit)
+  long memory_mb = 0;       // RLIMIT_AS of the child (0: none)
+};
+
+// Exit code of a child whose work ran out of memory (std::bad_alloc).
+inline constexpr int kChildOutOfMemory = 3;
+// Exit code of a child whose work threw anything else.
+inline constexpr int kChildFailed = 4;
+
+struct ProcessEnd {
+  enum class How { Exited, Signalled, KilledAtLimit, KilledByParent };
+  How how = How::Exited;
+  int code = 0;                 // exit code, or the signal
+  double wall_seconds = 0;
+  double peak_rss_mb = 0;       // from the kernel's accounting of the child
+};
+
+// Writes one message line to the parent (from inside the child's work).
+void send_to_parent(int fd, const std::string& line);
+
+class ChildProcess {
+ public:
+  // Forks; the child runs work(fd) and exits 0 (kChildOutOfMemory / kChildFailed when it throws).
+  // Call it from a single-threaded process. Throws std::runtime_error when fork or pipe fails.
+  ChildProcess(const std::function<void(int fd)>& work, const ProcessLimits& limits);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  int fd() const { return fd_; }           // read end of the pipe; -1 once the child closed it
+  // Appends the complete lines that are available without blocking; false once the pipe is closed.
+  bool read_lines(std::vector<std::string>& lines);
+  double elapsed() const;
+  bool over_limit() const { return limits_.wall_seconds > 0 && elapsed() > limits_.wall_seconds; }
+  // Kills the child (and whatever it started), marking the end as at-limit or by the parent.
+  void kill(bool at_limit);
+  // Blocks until the child has ended.
+  ProcessEnd wait();
+
+ private:
+  pid_t pid_ = -1;
+  int fd_ = -1;
+  ProcessLimits limits_;
+  std::chrono::steady_clock::time_point start_;
+  std::string partial_;
+  ProcessEnd::How killed_ = ProcessEnd::How::Exited;
+  bool reaped_ = false;
+};
+
+}  // namespace htamp::harness

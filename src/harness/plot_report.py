@@ -1,0 +1,155 @@
+#!/usr/bin/python3
+"""Draws the figures of an htamp report from its summary.json (written by `htamp report` / `htamp sweep`):
+
+  success_rate   success rate per group against N (objects) with 95 % Wilson intervals, beside the paper's
+                 HTAMP, Ap1 and Ap2 (Akbari, Lagriffoul, Rosell 2019, Table 1)
+  planning_time  planning time per group: median with the quartiles as error bars, the runs as dots, the
+                 paper's means (Table 1)
+  time_split     where the planning time goes (mean per run): task search, reachability, spatial and
+                 manipulation reasoning, motion planning, stacked; the paper's Table 2 beside each group
+
+usage: plot_report.py SUMMARY.json OUT_DIR   (writes <name>.png and <name>.svg for each)
+"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def positions(groups):
+    """x of each group: N when the groups have distinct N, else 0, 1, 2 ... with the labels as ticks."""
+    ns = [g["objects"] for g in groups]
+    if all(n > 0 for n in ns) and len(set(ns)) == len(ns):
+        return ns, [str(n) for n in ns], "objects N"
+    return list(range(len(groups))), [g["label"] for g in groups], "group"
+
+
+def save(fig, out_dir, name):
+    fig.tight_layout()
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out_dir, name + "." + ext), dpi=110)
+    plt.close(fig)
+
+
+def success_rate(groups, out_dir, title):
+    x, ticks, xlabel = positions(groups)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    rate = [100 * g["success_rate"] for g in groups]
+    low = [100 * (g["success_rate"] - g["wilson_low"]) for g in groups]
+    high = [100 * (g["wilson_high"] - g["success_rate"]) for g in groups]
+    ax.errorbar(x, rate, yerr=[low, high], fmt="o-", capsize=4, color="tab:blue", label="ours (95 % Wilson)")
+    for key, name, marker, color in (("success_htamp", "HTAMP (paper)", "s", "tab:green"),
+                                     ("success_ap1", "Ap1 (paper)", "v", "tab:gray"),
+                                     ("success_ap2", "Ap2 (paper)", "^", "tab:orange")):
+        px = [xi for xi, g in zip(x, groups) if "paper" in g]
+        py = [100 * g["paper"][key] for g in groups if "paper" in g]
+        if px:
+            ax.plot(px, py, marker=marker, linestyle="--", color=color, label=name)
+    for xi, g in zip(x, groups):
+        ax.annotate("%d/%d" % (g["successes"], g["runs"]), (xi, 100 * g["success_rate"]),
+                    textcoords="offset points", xytext=(6, -12), fontsize=8)
+    ax.set_xticks(x)
+    ax.set_xticklabels(ticks)
+    ax.set_ylim(-5, 105)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("success rate %  (physics verdict)")
+    ax.set_title(title + ": success rate", fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    save(fig, out_dir, "success_rate")
+
+
+def planning_time(groups, out_dir, title):
+    x, ticks, xlabel = positions(groups)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    med = [g["median_total"] for g in groups]
+    low = [g["median_total"] - g["q1_total"] for g in groups]
+    high = [g["q3_total"] - g["median_total"] for g in groups]
+    spread = (max(x) - min(x)) / 40.0 if len(x) > 1 else 0.05
+    for xi, g in zip(x, groups):
+        ts = g["t_total"]
+        ax.scatter([xi + spread * ((k % 5) - 2) / 2 for k in range(len(ts))], ts, s=8, color="tab:blue", alpha=0.3)
+    ax.errorbar(x, med, yerr=[low, high], fmt="o-", capsize=4, color="tab:blue", label="ours: median, quartiles")
+    for key, name, marker, color in (("time_htamp", "HTAMP mean (paper)", "s", "tab:green"),
+                                     ("time_ap1", "Ap1 mean (paper)", "v", "tab:gray"),
+                                     ("time_ap2", "Ap2 mean (paper)", "^", "tab:orange")):
+        px = [xi for xi, g in zip(x, groups) if "paper" in g]
+        py = [g["paper"][key] for g in groups if "paper" in g]
+        if px:
+            ax.plot(px, py, marker=marker, linestyle="--", color=color, label=name)
+    ax.set_yscale("log")
+    ax.set_xticks(x)
+    ax.set_xticklabels(ticks)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("planning time per run, s (log)")
+    ax.set_title(title + ": planning time (failed runs count with their time)", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    save(fig, out_dir, "planning_time")
+
+
+def time_split(groups, out_dir, title):
+    has_paper = any("paper" in g for g in groups)
+    fig, ax = plt.subplots(figsize=(7.2, 4.2))
+    width = 0.38 if has_paper else 0.6
+    parts = (("task search", "mean_task", None, "tab:purple"),
+             ("reachability", "mean_reachability", "reachability", "tab:blue"),
+             ("spatial", "mean_spatial", "spatial", "tab:cyan"),
+             ("manipulation", "mean_manipulation", "manipulation", "tab:green"),
+             ("other reasoning", None, None, "tab:olive"),
+             ("motion planning", "mean_motion", "motion", "tab:red"))
+    idx = list(range(len(groups)))
+    ours_x = [i - width / 2 for i in idx] if has_paper else idx
+    bottom = [0.0] * len(groups)
+    for name, key, _, color in parts:
+        if key is None and name == "other reasoning":
+            vals = [max(0.0, g["mean_reasoning"] - g["mean_reachability"] - g["mean_spatial"] - g["mean_manipulation"])
+                    for g in groups]
+        else:
+            vals = [g[key] for g in groups]
+        ax.bar(ours_x, vals, width, bottom=bottom, color=color, label=name)
+        bottom = [b + v for b, v in zip(bottom, vals)]
+    if has_paper:
+        pb = [0.0] * len(groups)
+        for name, _, pkey, color in parts:
+            if pkey is None:
+                continue
+            vals = [g["paper"][pkey] if "paper" in g else 0.0 for g in groups]
+            ax.bar([i + width / 2 for i in idx], vals, width, bottom=pb, color=color, alpha=0.45, hatch="//",
+                   edgecolor="white")
+            pb = [b + v for b, v in zip(pb, vals)]
+        ax.bar([0], [0], color="white", hatch="//", edgecolor="gray", label="paper (Table 2), hatched")
+    ax.set_xticks(idx)
+    ax.set_xticklabels([g["label"] for g in groups], rotation=20, fontsize=8)
+    ax.set_ylabel("mean time per run, s")
+    ax.set_title(title + ": where the planning time goes (left ours, right paper)" if has_paper
+                 else title + ": where the planning time goes", fontsize=10)
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(fontsize=7, ncol=2)
+    save(fig, out_dir, "time_split")
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.stderr.write(__doc__)
+        return 2
+    with open(sys.argv[1]) as f:
+        summary = json.load(f)
+    groups = summary["groups"]
+    if not groups:
+        return 1
+    title = summary.get("title", "htamp")
+    if len(title) > 40:
+        title = title[:40] + "…"
+    success_rate(groups, sys.argv[2], title)
+    planning_time(groups, sys.argv[2], title)
+    time_split(groups, sys.argv[2], title)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,141 @@
+// Sweeps whose runs misbehave: each run is its own process, so a run that outlives its wall-clock limit
+// (while executing), crashes or runs out of memory is recorded as such — within the limit — and the sweep
+// goes on with the next run.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "geometry/model_paths.h"
+#include "harness/experiment.h"
+#include "harness/run_record.h"
+#include "harness/sweep.h"
+
+namespace htamp::harness {
+namespace {
+
+namespace fs = std::filesystem;
+
+const geometry::RobotModel& robot() {
+  static const geometry::RobotModel r = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+  return r;
+}
+
+Experiment three_runs(const std::vector<std::string>& overrides) {
+  return load_experiment_string("name: misbehaving\ntimeout: 5\ngroups: [{label: pp, pick_place: {seeds: [1, 2, 3]}}]\n",
+                                "misbehaving.yaml", ".", overrides);
+}
+
+// Run 1 (scene 1) misbehaves as told; the others finish at once with a plan.
+RunWork misbehaving(const std::function<void()>& how) {
+  return [how](const RunSpec& spec, const std::function<void(const RunRecord&)>& executing) {
+    RunRecord r;
+    r.planner = "solved";
+    r.physics = "success";
+    r.success = true;
+    r.plan_length = 4;
+    r.plan_hash = "fnv1a64:" + std::to_string(spec.scene_seed);
+    if (spec.scene_seed == 1) {
+      r.physics = "not-run";
+      executing(r);
+      how();
+    }
+    return r;
+  };
+}
+
+SweepResult sweep(const Experiment& e, const RunWork& work, int jobs = 1) {
+  SweepOptions o;
+  o.work = work;
+  o.jobs = jobs;
+  return run_experiment(e, robot(), o);
+}
+
+TEST(IsolatedRuns, AnExecutionBeyondTheLimitIsATimeOutWithinTheLimit) {
+  const Experiment e = three_runs({"run_limit=1.0"});
+  const SweepResult r = sweep(e, misbehaving([] { std::this_thread::sleep_for(std::chrono::seconds(60)); }));
+  ASSERT_EQ(r.runs.size(), 3u);
+  const RunRecord& late = r.runs[0];
+  EXPECT_EQ(late.run_id, "pp/scene1/seed1");
+  EXPECT_EQ(late.planner, "solved");  // what the run did before the limit is kept
+  EXPECT_EQ(late.physics, "timeout");
+  EXPECT_FALSE(late.success);
+  EXPECT_NE(late.message.find("reached while executing"), std::string::npos) << late.message;
+  EXPECT_GE(late.t_wall, 1.0);
+  EXPECT_LT(late.t_wall, 1.0 + 0.5);  // killed at the limit (polled every 0.1 s), not when the work ends
+  EXPECT_TRUE(r.runs[1].success);
+  EXPECT_TRUE(r.runs[2].success);
+}
+
+TEST(IsolatedRuns, ACrashIsThatRunsOutcomeAndTheSweepGoesOn) {
+  const SweepResult r = sweep(three_runs({}), misbehaving([] { std::raise(SIGSEGV); }), 2);
+  ASSERT_EQ(r.runs.size(), 3u);
+  EXPECT_EQ(r.runs[0].physics, "crash");
+  EXPECT_NE(r.runs[0].message.find("SIGSEGV"), std::string::npos) << r.runs[0].message;
+  EXPECT_EQ(r.runs[1].physics, "success");
+  EXPECT_EQ(r.runs[2].physics, "success");
+}
+
+TEST(IsolatedRuns, ExhaustedMemoryIsRecordedAsOutOfMemory) {
+  const SweepResult r = sweep(three_runs({"memory_limit=256"}), misbehaving([] {
+                                std::vector<std::vector<char>> hog;
+                                for (;;) hog.emplace_back(64 << 20, 1);
+                              }));
+  ASSERT_EQ(r.runs.size(), 3u);
+  EXPECT_EQ(r.runs[0].physics, "out-of-memory");
+  EXPECT_NE(r.runs[0].message.find("256 MB"), std::string::npos) << r.runs[0].message;
+  EXPECT_LT(r.runs[0].peak_rss_mb, 300);
+  EXPECT_TRUE(r.runs[2].success);
+}
+
+TEST(IsolatedRuns, AStopRequestEndsTheSweepWithWhatFinished) {
+  volatile std::sig_atomic_t stop = 1;  // as if SIGTERM had come before the first poll
+  SweepOptions o;
+  o.work = misbehaving([] { std::this_thread::sleep_for(std::chrono::seconds(60)); });
+  o.stop = &stop;
+  const SweepResult r = run_experiment(three_runs({}), robot(), o);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_TRUE(r.runs.empty());
+  EXPECT_FALSE(r.checks_met());
+}
+
+TEST(Shards, TheShardsPartitionTheRuns) {
+  const Experiment e = load_experiment_string(
+      "name: s\nplanner_seeds: [1, 2]\ngroups: [{label: a, pick_place: {seeds: [1, 2, 1]}}, {label: b, clutter: {objects: 15, seeds: [4]}}]\n",
+      "s.yaml");
+  const std::vector<RunSpec> all = list_runs(e);
+  ASSERT_EQ(all.size(), 8u);
+  EXPECT_EQ(all[4].id, "a/scene1/seed1#1");  // scene 1 listed twice: the repeat has its own identity
+  std::vector<int> seen(all.size(), 0);
+  for (int k = 1; k <= 3; ++k) {
+    SweepOptions o;
+    o.shard = k;
+    o.shards = 3;
+    for (const RunSpec& s : select_runs(e, o)) ++seen[s.index];
+  }
+  EXPECT_EQ(seen, std::vector<int>(all.size(), 1));
+  SweepOptions bad;
+  bad.shard = 4;
+  bad.shards = 3;
+  EXPECT_THROW(select_runs(e, bad), InputError);
+}
+
+TEST(Overrides, SetReplacesKeysAndChangesTheConfigHash) {
+  const Experiment plain = three_runs({});
+  const Experiment set = three_runs({"timeout=30", "planner_seeds=[1,2]"});
+  EXPECT_DOUBLE_EQ(set.timeout, 30);
+  EXPECT_EQ(set.planner_seeds, (std::vector<uint64_t>{1, 2}));
+  EXPECT_DOUBLE_EQ(set.run_limit, 3 * 30 + 60);
+  EXPECT_NE(plain.config_hash, set.config_hash);
+  EXPECT_NE(set.config_as_run.find("timeout: 30"), std::string::npos) << set.config_as_run;
+  // Media do not change which runs belong together.
+  EXPECT_EQ(three_runs({"media=failures"}).config_hash, plain.config_hash);
+  EXPECT_THROW(three_runs({"timeuot=3"}), InputError);
+  EXPECT_THROW(three_runs({"timeout"}), InputError);
+  EXPECT_THROW(three_runs({"media=some"}), InputError);
+}
+
+}  // namespace
+}  // namespace htamp::harness
