@@ -2,7 +2,8 @@
 # Installs every build, test and run-time dependency of htamp from Debian 12 packages.
 # Idempotent: apt-get skips what is already installed. The list is ../shared/notes/deps.md
 # plus the two packages Debian forgets (libqhull-dev for MuJoCo's CMake config, the Boost
-# libraries OMPL links) and CLI11 for the command line.
+# libraries OMPL links) and CLI11 for the command line; matplotlib draws the reports' figures, and Slurm
+# with munge runs the one-node cluster of the Slurm test (tools/slurm-local.sh).
 set -euo pipefail
 PKGS=(
   cmake g++ make pkg-config
@@ -15,6 +16,8 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libpng-dev ffmpeg
+  python3-matplotlib
+  slurmctld slurmd slurm-client munge
 )
 missing=()
 for p in "${PKGS[@]}"; do

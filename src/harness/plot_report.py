@@ -37,7 +37,7 @@ def save(fig, out_dir, name):
 
 def success_rate(groups, out_dir, title):
     x, ticks, xlabel = positions(groups)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
     rate = [100 * g["success_rate"] for g in groups]
     low = [100 * (g["success_rate"] - g["wilson_low"]) for g in groups]
     high = [100 * (g["wilson_high"] - g["success_rate"]) for g in groups]
@@ -59,13 +59,13 @@ def success_rate(groups, out_dir, title):
     ax.set_ylabel("success rate %  (physics verdict)")
     ax.set_title(title + ": success rate", fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4, frameon=False)
     save(fig, out_dir, "success_rate")
 
 
 def planning_time(groups, out_dir, title):
     x, ticks, xlabel = positions(groups)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
     med = [g["median_total"] for g in groups]
     low = [g["median_total"] - g["q1_total"] for g in groups]
     high = [g["q3_total"] - g["median_total"] for g in groups]
@@ -81,20 +81,21 @@ def planning_time(groups, out_dir, title):
         py = [g["paper"][key] for g in groups if "paper" in g]
         if px:
             ax.plot(px, py, marker=marker, linestyle="--", color=color, label=name)
-    ax.set_yscale("log")
+    if min(min(g["t_total"]) for g in groups if g["t_total"]) > 0:
+        ax.set_yscale("log")
     ax.set_xticks(x)
     ax.set_xticklabels(ticks)
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("planning time per run, s (log)")
+    ax.set_ylabel("planning time per run, s" + (" (log)" if ax.get_yscale() == "log" else ""))
     ax.set_title(title + ": planning time (failed runs count with their time)", fontsize=10)
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
     save(fig, out_dir, "planning_time")
 
 
 def time_split(groups, out_dir, title):
     has_paper = any("paper" in g for g in groups)
-    fig, ax = plt.subplots(figsize=(7.2, 4.2))
+    fig, ax = plt.subplots(figsize=(7.2, 5.0))
     width = 0.38 if has_paper else 0.6
     parts = (("task search", "mean_task", None, "tab:purple"),
              ("reachability", "mean_reachability", "reachability", "tab:blue"),
@@ -129,7 +130,7 @@ def time_split(groups, out_dir, title):
     ax.set_title(title + ": where the planning time goes (left ours, right paper)" if has_paper
                  else title + ": where the planning time goes", fontsize=10)
     ax.grid(alpha=0.3, axis="y")
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=4, frameon=False)
     save(fig, out_dir, "time_split")
 
 

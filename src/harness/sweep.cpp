@@ -105,8 +105,8 @@ void execute(const Experiment& e, const scene::Problem& problem, const sim::Hybr
   }
 }
 
-RunRecord blank_record(const Experiment& e, const RunSpec& spec) {
-  RunRecord r;
+// Which run a record is of: from the sweep, whatever the run's work filled in.
+void set_identity(const Experiment& e, const RunSpec& spec, RunRecord& r) {
   r.experiment = e.name;
   r.label = spec.group->label;
   r.scene_seed = spec.scene_seed;
@@ -114,6 +114,11 @@ RunRecord blank_record(const Experiment& e, const RunSpec& spec) {
   r.run_id = spec.id;
   r.run_index = spec.index;
   r.config_hash = e.config_hash;
+}
+
+RunRecord blank_record(const Experiment& e, const RunSpec& spec) {
+  RunRecord r;
+  set_identity(e, spec, r);
   r.planner = "error";
   r.physics = "not-run";
   if (spec.group->source == ProblemGroup::Source::Clutter) r.objects = spec.group->clutter_objects;
@@ -300,15 +305,8 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
       run->child = std::make_unique<ChildProcess>(
           [&e, spec, &robot, &options](int fd) {
             auto message = [&](const char* stage, const RunRecord& r) {
-              RunRecord named = r;  // the run's identity comes from the sweep, whatever the work filled in
-              const RunRecord blank = blank_record(e, spec);
-              named.experiment = blank.experiment;
-              named.label = blank.label;
-              named.scene_seed = blank.scene_seed;
-              named.planner_seed = blank.planner_seed;
-              named.run_id = blank.run_id;
-              named.run_index = blank.run_index;
-              named.config_hash = blank.config_hash;
+              RunRecord named = r;
+              set_identity(e, spec, named);
               nlohmann::json j = nlohmann::json::parse(run_json_line(named));
               j["stage"] = stage;
               send_to_parent(fd, j.dump());

@@ -230,6 +230,18 @@ TEST(SweepCli, AnExecutionBeyondItsLimitIsRecordedAsATimeOutWithinTheLimit) {
   EXPECT_LT(runs[0].t_wall, 3.0);
 }
 
+TEST(SweepCli, MediaAllWritesEachRunsContactSheet) {
+  const fs::path d = fresh_dir("media");
+  const fs::path cfg = d / "one.yaml";
+  std::ofstream(cfg) << "name: one\ntimeout: 30\nmedia: all\ngroups: [{label: pp, pick_place: {seeds: [2]}}]\n";
+  const auto o = run_htamp(words({"sweep", cfg.string(), "--out", (d / "out").string()}));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const fs::path sheet = d / "out" / "media" / "pp-scene2-seed1.png";
+  ASSERT_TRUE(fs::exists(sheet)) << o.output;
+  EXPECT_GT(fs::file_size(sheet), 10000u);
+  EXPECT_EQ(read_run_csv((d / "out" / "runs.csv").string())[0].physics, "success");
+}
+
 TEST(SweepCli, SlurmWritesAnArrayJobAndItsMerge) {
   const fs::path d = fresh_dir("slurm");
   const auto o = run_htamp(words({"sweep", config(d), "--slurm", (d / "job").string(), "--shards 4 --set run_limit=50"}));
