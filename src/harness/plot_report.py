@@ -57,7 +57,7 @@ def success_rate(groups, out_dir, title):
     ax.set_ylim(-5, 105)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("success rate %  (physics verdict)")
-    ax.set_title(title + ": success rate", fontsize=10)
+    ax.set_title(title + "\nsuccess rate", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4, frameon=False)
     save(fig, out_dir, "success_rate")
@@ -70,6 +70,8 @@ def planning_time(groups, out_dir, title):
     low = [g["median_total"] - g["q1_total"] for g in groups]
     high = [g["q3_total"] - g["median_total"] for g in groups]
     spread = (max(x) - min(x)) / 40.0 if len(x) > 1 else 0.05
+    if len(x) == 1:
+        ax.set_xlim(x[0] - 0.5, x[0] + 0.5)
     for xi, g in zip(x, groups):
         ts = g["t_total"]
         ax.scatter([xi + spread * ((k % 5) - 2) / 2 for k in range(len(ts))], ts, s=8, color="tab:blue", alpha=0.3)
@@ -87,7 +89,7 @@ def planning_time(groups, out_dir, title):
     ax.set_xticklabels(ticks)
     ax.set_xlabel(xlabel)
     ax.set_ylabel("planning time per run, s" + (" (log)" if ax.get_yscale() == "log" else ""))
-    ax.set_title(title + ": planning time (failed runs count with their time)", fontsize=10)
+    ax.set_title(title + "\nplanning time (failed runs count with their time)", fontsize=10)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
     save(fig, out_dir, "planning_time")
@@ -127,8 +129,8 @@ def time_split(groups, out_dir, title):
     ax.set_xticks(idx)
     ax.set_xticklabels([g["label"] for g in groups], rotation=20, fontsize=8)
     ax.set_ylabel("mean time per run, s")
-    ax.set_title(title + ": where the planning time goes (left ours, right paper)" if has_paper
-                 else title + ": where the planning time goes", fontsize=10)
+    ax.set_title(title + "\nwhere the planning time goes" + (" (left ours, right the paper's)" if has_paper else ""),
+                 fontsize=10)
     ax.grid(alpha=0.3, axis="y")
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=4, frameon=False)
     save(fig, out_dir, "time_split")
@@ -144,8 +146,8 @@ def main():
     if not groups:
         return 1
     title = summary.get("title", "htamp")
-    if len(title) > 40:
-        title = title[:40] + "…"
+    if len(title) > 70:
+        title = title[:70] + "…"
     success_rate(groups, sys.argv[2], title)
     planning_time(groups, sys.argv[2], title)
     time_split(groups, sys.argv[2], title)
