@@ -39,8 +39,10 @@ ChildProcess::ChildProcess(const std::function<void(int fd)>& work, const Proces
   }
   if (pid_ == 0) {
     ::close(p[0]);
-    // Its own process group (a terminal's Ctrl-C goes to the sweep, which decides), killed with the parent.
-    ::setpgid(0, 0);
+    // Its own session: no terminal signals (the sweep decides what Ctrl-C means), one process group to kill,
+    // and, where the kernel groups scheduling by session (autogroup), a share of the CPU of its own, as a
+    // run started from its own shell would have. Killed with the parent.
+    ::setsid();
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) _exit(kChildFailed);
     ::signal(SIGINT, SIG_DFL);
@@ -62,7 +64,6 @@ ChildProcess::ChildProcess(const std::function<void(int fd)>& work, const Proces
     _exit(code);  // no atexit handlers or static destructors of the parent's state
   }
   ::close(p[1]);
-  ::setpgid(pid_, pid_);  // also from here, so kill(-pid) works even before the child ran
   fd_ = p[0];
   ::fcntl(fd_, F_SETFL, ::fcntl(fd_, F_GETFL) | O_NONBLOCK);
   ::fcntl(fd_, F_SETFD, FD_CLOEXEC);

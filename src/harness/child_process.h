@@ -1,6 +1,7 @@
 // A piece of work in its own process, so that a crash, a hang or an exhausted memory ends that piece and
-// not its caller: the child gets an address-space limit, dies with its parent, and talks back through a
-// pipe, one line per message; the parent enforces the wall-clock limit and learns how the child ended.
+// not its caller: the child gets its own session and an address-space limit, dies with its parent and
+// talks back through a pipe, one line per message; the parent enforces the wall-clock limit and learns
+// how the child ended.
 #pragma once
 
 #include <sys/types.h>

@@ -58,7 +58,9 @@ std::string provenance_json(const std::string& command_line) {
   const std::string git = "git -C '" + std::string(HTAMP_SOURCE_DIR) + "' ";
   const std::string commit = first_line_of(git + "rev-parse HEAD");
   j["git_commit"] = commit.empty() ? "unknown" : commit;
-  j["git_dirty"] = !commit.empty() && !first_line_of(git + "status --porcelain --untracked-files=no").empty();
+  // Uncommitted changes to the sources; results/ holds outputs (a sweep may be rewriting one right now).
+  j["git_dirty"] = !commit.empty() &&
+                   !first_line_of(git + "status --porcelain --untracked-files=no -- . ':(exclude)results'").empty();
   j["build_type"] = HTAMP_BUILD_TYPE;
 #if defined(__clang__)
   j["compiler"] = std::string("clang ") + __clang_version__;
