@@ -6,7 +6,8 @@
   planning_time  planning time per group: median with the quartiles as error bars, the runs as dots, the
                  paper's means (Table 1)
   time_split     where the planning time goes (mean per run): task search, reachability, spatial and
-                 manipulation reasoning, motion planning, stacked; the paper's Table 2 beside each group
+                 manipulation reasoning, motion planning and the rest of the planning time, stacked; the
+                 paper's Table 2 beside each group
 
 usage: plot_report.py SUMMARY.json OUT_DIR   (writes <name>.png and <name>.svg for each)
 """
@@ -104,7 +105,8 @@ def time_split(groups, out_dir, title):
              ("spatial", "mean_spatial", "spatial", "tab:cyan"),
              ("manipulation", "mean_manipulation", "manipulation", "tab:green"),
              ("other reasoning", None, None, "tab:olive"),
-             ("motion planning", "mean_motion", "motion", "tab:red"))
+             ("motion planning", "mean_motion", "motion", "tab:red"),
+             ("rest (grounding, ...)", None, None, "lightgray"))
     idx = list(range(len(groups)))
     ours_x = [i - width / 2 for i in idx] if has_paper else idx
     bottom = [0.0] * len(groups)
@@ -112,6 +114,8 @@ def time_split(groups, out_dir, title):
         if key is None and name == "other reasoning":
             vals = [max(0.0, g["mean_reasoning"] - g["mean_reachability"] - g["mean_spatial"] - g["mean_manipulation"])
                     for g in groups]
+        elif key is None:
+            vals = [max(0.0, g["mean_total"] - g["mean_task"] - g["mean_reasoning"] - g["mean_motion"]) for g in groups]
         else:
             vals = [g[key] for g in groups]
         ax.bar(ours_x, vals, width, bottom=bottom, color=color, label=name)
@@ -126,6 +130,8 @@ def time_split(groups, out_dir, title):
                    edgecolor="white")
             pb = [b + v for b, v in zip(pb, vals)]
         ax.bar([0], [0], color="white", hatch="//", edgecolor="gray", label="paper (Table 2), hatched")
+    if len(groups) == 1:
+        ax.set_xlim(-1, 1)
     ax.set_xticks(idx)
     ax.set_xticklabels([g["label"] for g in groups], rotation=20, fontsize=8)
     ax.set_ylabel("mean time per run, s")
