@@ -43,11 +43,12 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 mkdir -p "$dir/spool/ctld" "$dir/spool/d" "$dir/log" "$dir/munge"
+# The node is this host by name, reached at 127.0.0.1 (a container's name may not resolve).
 host=$(hostname -s)
 mem_mb=$(awk '/MemTotal/ {print int($2 / 1024 * 0.9)}' /proc/meminfo)
 cat > "$dir/slurm.conf" <<CONF
 ClusterName=htamp-local
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -66,7 +67,7 @@ ReturnToService=2
 MpiDefault=none
 SwitchType=switch/none
 SchedulerParameters=defer_batch
-NodeName=$host CPUs=$(nproc) RealMemory=$mem_mb State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$mem_mb State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 
