@@ -20,8 +20,18 @@ if(HTAMP_WERROR)
   add_compile_options(-Werror)
 endif()
 if(HTAMP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # Undefined behaviour stops the program (a test fails) instead of printing a line and going on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets (fuzz/), clang only: every library gets the fuzzer's coverage instrumentation.
+option(HTAMP_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang and HTAMP_SANITIZE)" OFF)
+set(HTAMP_FUZZ_SECONDS 5 CACHE STRING "Seconds per fuzz target in the CTest label 'fuzz'")
+if(HTAMP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HTAMP_FUZZ needs clang (tools/fuzz.sh configures it)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Output binaries at the top of the build tree: build/htamp, build/<test>.
@@ -62,3 +72,6 @@ set(HTAMP_LAYERS core pddl task geometry collision motion scene sim render reaso
 enable_testing()
 add_subdirectory(src)
 add_subdirectory(tests)
+if(HTAMP_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -2,7 +2,8 @@
 # Installs every build, test and run-time dependency of htamp from Debian 12 packages.
 # Idempotent: apt-get skips what is already installed. The list is ../shared/notes/deps.md
 # plus the two packages Debian forgets (libqhull-dev for MuJoCo's CMake config, the Boost
-# libraries OMPL links) and CLI11 for the command line.
+# libraries OMPL links), CLI11 for the command line, and clang with its runtime for the fuzz targets
+# (tools/fuzz.sh).
 set -euo pipefail
 PKGS=(
   cmake g++ make pkg-config
@@ -15,6 +16,7 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libpng-dev ffmpeg
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

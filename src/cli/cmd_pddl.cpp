@@ -14,6 +14,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/file.h"
 #include "pddl/parser.h"
 #include "task/plan_validator.h"
 #include "task/solve.h"
@@ -73,8 +74,8 @@ void run_pddl(const PddlArgs& args, CommandContext& ctx) {
   if (r.kind == SolveOutcome::Kind::Solved) {
     std::cerr << "plan length " << r.plan.size() << "; validator: " << r.validation_message << "\n";
     if (!r.plan_valid) {
-      std::cerr << "htamp pddl: error: the plan found does not validate\n";
-      ctx.exit_code = kBadInput;
+      std::cerr << "htamp pddl: internal error: the plan found does not validate\n";
+      ctx.exit_code = kInternalError;
       return;
     }
   }
@@ -87,11 +88,7 @@ void run_validate(const std::string& domain_file, const std::string& problem_fil
                   CommandContext& ctx) {
   pddl::Domain d = pddl::read_domain_file(domain_file);
   pddl::Problem p = pddl::read_problem_file(problem_file, d);
-  std::ifstream in(plan_file);
-  if (!in) throw InputError(SourceLocation{plan_file, 0, 0}, "cannot read file");
-  std::stringstream text;
-  text << in.rdbuf();
-  task::PlanValidation v = task::validate_plan(d, p, task::parse_plan(text.str(), plan_file));
+  task::PlanValidation v = task::validate_plan(d, p, task::parse_plan(read_text_file(plan_file), plan_file));
   std::cout << (v.valid ? "valid: " : "invalid: ") << v.message << "\n";
   ctx.exit_code = v.valid ? kOk : kNegative;
 }
@@ -211,7 +208,7 @@ void register_pddl_commands(CLI::App& app, CommandContext& ctx) {
   plan->add_option("domain", pddl_args->domain, "PDDL domain file")->required();
   plan->add_option("problem", pddl_args->problem, "PDDL problem file")->required();
   plan->add_option("--search", pddl_args->search, "ehc (enforced hill-climbing, best-first fall-back), ehc-only (no fall-back) or gbfs");
-  plan->add_option("--timeout", pddl_args->timeout, "time limit in seconds (0: none)");
+  plan->add_option("--timeout", pddl_args->timeout, "time limit in seconds (0: none)")->check(seconds());
   plan->add_option("--dynamic", pddl_args->dynamic, "predicates added during search (kept by grounding)");
   plan->callback([pddl_args, &ctx] { run_pddl(*pddl_args, ctx); });
 
@@ -226,7 +223,7 @@ void register_pddl_commands(CLI::App& app, CommandContext& ctx) {
   CLI::App* b = app.add_subcommand("bench-pddl", "Run the IPC benchmark sweep: per domain solved, median and max time, plan lengths");
   b->add_option("--root", bench->root, "folder with one sub-folder per domain (domain.pddl, instances/)");
   b->add_option("--domain", bench->domains, "only these domains (default: all)");
-  b->add_option("--timeout", bench->timeout, "seconds per instance");
+  b->add_option("--timeout", bench->timeout, "seconds per instance")->check(seconds());
   b->add_option("--out", bench->out, "write <domain>.csv and summary.md here");
   b->add_option("--search", bench->search, "ehc, ehc-only or gbfs");
   b->add_option("--max-instances", bench->max_instances, "only the first N instances of each domain");

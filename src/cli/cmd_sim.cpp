@@ -31,10 +31,10 @@ struct RecordingFlags {
 
   void add_to(CLI::App* cmd) {
     cmd->add_option("--frames", frames_dir, "write PNG frames into this directory");
-    cmd->add_option("--fps", fps, "frames per second of simulated time (default 30)");
+    cmd->add_option("--fps", fps, "frames per second of simulated time (default 30)")->check(CLI::PositiveNumber);
     cmd->add_option("--camera", camera, "front, top, left or right (default front)");
-    cmd->add_option("--width", width, "frame width in pixels (default 640)");
-    cmd->add_option("--height", height, "frame height in pixels (default 480)");
+    cmd->add_option("--width", width, "frame width in pixels (default 640)")->check(CLI::Range(2, 8192));
+    cmd->add_option("--height", height, "frame height in pixels (default 480)")->check(CLI::Range(2, 8192));
     cmd->add_option("--video", video, "write an MP4 (needs ffmpeg)");
     cmd->add_option("--contact-sheet", contact_sheet, "write key frames (start, every step's end) as one PNG");
     cmd->add_option("--quality", quality, "fast (no shadows, default) or full (shadows, reflections, anti-aliasing)");
@@ -75,8 +75,8 @@ struct PhysicsFlags {
 
   void add_to(CLI::App* cmd) {
     cmd->add_flag("--weld", weld, "attach grasped objects with welds instead of friction (diagnosis)");
-    cmd->add_option("--settle", settle, "seconds simulated after the last step (default 1)");
-    cmd->add_option("--timestep", timestep, "physics timestep in seconds (default 0.004)");
+    cmd->add_option("--settle", settle, "seconds simulated after the last step (default 1)")->check(seconds());
+    cmd->add_option("--timestep", timestep, "physics timestep in seconds (default 0.004)")->check(CLI::PositiveNumber);
   }
   sim::RunOptions options() const {
     if (!(timestep > 0 && timestep <= 0.01)) throw InputError("--timestep must be in (0, 0.01]");
@@ -197,7 +197,7 @@ void register_pick_place(CLI::App& app, CommandContext& ctx) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("pick-place", "scripted pick-and-place of one box, executed in MuJoCo");
-  cmd->add_option("--seed", args->seed, "object pose seed (default 1)");
+  cmd->add_option("--seed", args->seed, "object pose seed (default 1)")->check(unsigned_decimal());
   args->physics.add_to(cmd);
   cmd->add_option("--plan-out", args->plan_out, "write the hybrid plan (JSON)");
   cmd->add_option("--problem-out", args->problem_out, "write the problem (YAML)");
@@ -251,7 +251,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   auto pa = std::make_shared<PickArgs>();
   CLI::App* pick = bench->add_subcommand("pick-place", "scripted pick-and-place over seeded object poses");
   pick->add_option("--seeds", pa->seeds, "how many seeds (default 20)");
-  pick->add_option("--first", pa->first, "first seed (default 1)");
+  pick->add_option("--first", pa->first, "first seed (default 1)")->check(unsigned_decimal());
   pa->physics.add_to(pick);
   pick->add_option("--out", pa->out, "also write the results JSON here");
   pick->callback([pa, &ctx]() {
@@ -305,9 +305,9 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   auto sa = std::make_shared<SimArgs>();
   CLI::App* simb = bench->add_subcommand("sim", "physics speed (clutter scene) and rendering throughput");
   simb->add_option("--objects", sa->objects, "clutter objects around the target (default 40)");
-  simb->add_option("--seed", sa->seed, "clutter seed (default 0)");
-  simb->add_option("--seconds", sa->seconds, "simulated seconds (default 10)");
-  simb->add_option("--timestep", sa->timestep, "physics timestep (default 0.004)");
+  simb->add_option("--seed", sa->seed, "clutter seed (default 0)")->check(unsigned_decimal());
+  simb->add_option("--seconds", sa->seconds, "simulated seconds (default 10)")->check(seconds());
+  simb->add_option("--timestep", sa->timestep, "physics timestep (default 0.004)")->check(CLI::PositiveNumber);
   simb->add_option("--frames", sa->frames, "frames rendered at 640x480 (default 100)");
   simb->add_option("--out", sa->out, "also write the results JSON here");
   simb->callback([sa, &ctx]() {

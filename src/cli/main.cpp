@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "cli/command.h"
-#include "core/error.h"
+#include "cli/exit_status.h"
 
 namespace htamp::cli {
 // One line per layer that has commands (definitions in cmd_<layer>.cpp).
@@ -34,12 +34,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? kOk : kBadInput;
-  } catch (const htamp::InputError& e) {
-    std::cerr << "htamp: error: " << e.what() << "\n";
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "htamp: error: " << e.what() << "\n";
-    return kBadInput;
+  } catch (...) {
+    return report_exception(std::current_exception(), std::cerr);
   }
   return ctx.exit_code;
 }

@@ -16,4 +16,17 @@ InputError::InputError(const std::string& message) : std::runtime_error(message)
 InputError::InputError(SourceLocation where, const std::string& message)
     : std::runtime_error(where.to_string() + ": " + message), where_(std::move(where)), message_(message) {}
 
+std::string quoted(std::string_view token) {
+  std::string s;
+  s.reserve(kQuoteLimit + 32);
+  s.push_back('\'');
+  s.append(token.substr(0, kQuoteLimit));
+  if (token.size() <= kQuoteLimit) {
+    s.push_back('\'');
+  } else {
+    s.append("...' (").append(std::to_string(token.size())).append(" bytes)");
+  }
+  return s;
+}
+
 }  // namespace htamp

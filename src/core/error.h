@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace htamp {
 
@@ -29,5 +30,10 @@ class InputError : public std::runtime_error {
   SourceLocation where_;
   std::string message_;
 };
+
+// An offending token as error messages quote it: in single quotes, cut to its first kQuoteLimit bytes
+// ("'abc...' (1048576 bytes)") so that a huge token cannot make a huge message.
+inline constexpr std::size_t kQuoteLimit = 60;
+std::string quoted(std::string_view token);
 
 }  // namespace htamp

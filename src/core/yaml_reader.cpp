@@ -30,11 +30,12 @@ void YamlReader::require_sequence(const YAML::Node& node, const std::string& wha
 
 void YamlReader::check_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& what) const {
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail(kv.first, "a key in " + what + " must be a name, not a list or a mapping");
+    const std::string key = kv.first.Scalar();
     if (!known.count(key)) {
       std::string list;
       for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-      fail(kv.first, "unknown key '" + key + "' in " + what + " (known: " + list + ")");
+      fail(kv.first, "unknown key " + htamp::quoted(key) + " in " + what + " (known: " + list + ")");
     }
   }
 }
@@ -45,9 +46,10 @@ double YamlReader::number(const YAML::Node& node, const std::string& what) const
   try {
     v = node.as<double>();
   } catch (const YAML::Exception&) {
-    fail(node, what + " must be a number, got '" + node.Scalar() + "'");
+    fail(node, what + " must be a number, got " + htamp::quoted(node.Scalar()));
   }
-  if (std::isnan(v)) fail(node, what + " must be a number, got NaN");
+  // No quantity of a problem or an experiment is infinite or NaN (.inf, .nan, or 1e400 read as inf).
+  if (!std::isfinite(v)) fail(node, what + " must be a finite number, got " + htamp::quoted(node.Scalar()));
   return v;
 }
 
@@ -56,7 +58,7 @@ int YamlReader::integer(const YAML::Node& node, const std::string& what) const {
   try {
     return node.as<int>();
   } catch (const YAML::Exception&) {
-    fail(node, what + " must be an integer, got '" + node.Scalar() + "'");
+    fail(node, what + " must be an integer, got " + htamp::quoted(node.Scalar()));
   }
 }
 
@@ -65,13 +67,20 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& what) const 
   try {
     return node.as<bool>();
   } catch (const YAML::Exception&) {
-    fail(node, what + " must be true or false, got '" + node.Scalar() + "'");
+    fail(node, what + " must be true or false, got " + htamp::quoted(node.Scalar()));
   }
 }
 
 std::string YamlReader::text(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, what + " must be a string");
   return node.Scalar();
+}
+
+std::string YamlReader::name(const YAML::Node& node, const std::string& what) const {
+  std::string s = text(node, what);
+  if (s.size() > kMaxNameLength)
+    fail(node, what + " is longer than " + std::to_string(kMaxNameLength) + " characters: " + htamp::quoted(s));
+  return s;
 }
 
 std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::string& what, size_t min_n,
@@ -97,7 +106,7 @@ std::vector<int> YamlReader::integers(const YAML::Node& node, const std::string&
 std::vector<std::string> YamlReader::names(const YAML::Node& node, const std::string& what) const {
   if (!node.IsSequence()) fail(node, what + " must be a list of names");
   std::vector<std::string> out;
-  for (const auto& item : node) out.push_back(text(item, what));
+  for (const auto& item : node) out.push_back(name(item, what));
   return out;
 }
 

@@ -16,6 +16,8 @@ namespace htamp {
 // Parses YAML text; a syntax error becomes an InputError at its line and column.
 YAML::Node parse_yaml(const std::string& text, const std::string& source_name);
 
+inline constexpr std::size_t kMaxNameLength = 128;
+
 class YamlReader {
  public:
   explicit YamlReader(std::string source) : source_(std::move(source)) {}
@@ -28,10 +30,13 @@ class YamlReader {
   void require_sequence(const YAML::Node& node, const std::string& what) const;
   void check_keys(const YAML::Node& map, const std::set<std::string>& known, const std::string& what) const;
 
-  double number(const YAML::Node& node, const std::string& what) const;
+  double number(const YAML::Node& node, const std::string& what) const;  // finite
   int integer(const YAML::Node& node, const std::string& what) const;
   bool boolean(const YAML::Node& node, const std::string& what) const;
   std::string text(const YAML::Node& node, const std::string& what) const;
+  // A name (of an object, a region, a group): text of at most kMaxNameLength bytes, so that messages
+  // quoting it stay short.
+  std::string name(const YAML::Node& node, const std::string& what) const;
   // A list of [min_n, max_n] numbers.
   std::vector<double> numbers(const YAML::Node& node, const std::string& what, size_t min_n, size_t max_n) const;
   // A list of integers, or one integer (a list of one).

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/file.h"
 #include "core/yaml_reader.h"
 
 namespace htamp::harness {
@@ -27,7 +28,7 @@ ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::str
   ProblemGroup g;
   g.where = r.at(n);
   if (!n["label"]) r.fail(n, "a group needs a label");
-  g.label = r.text(n["label"], "label");
+  g.label = r.name(n["label"], "label");
   if (g.label.empty() || g.label.find_first_of(",\"\n") != std::string::npos)
     r.fail(n["label"], "label must be non-empty, without commas, quotes or line breaks");
   if (static_cast<int>(static_cast<bool>(n["clutter"])) + static_cast<bool>(n["pick_place"]) + static_cast<bool>(n["file"]) != 1)
@@ -51,7 +52,8 @@ ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::str
     std::string f = r.text(n["file"], "file");
     fs::path p(f);
     g.file = p.is_absolute() ? f : (fs::path(base_dir) / p).lexically_normal().string();
-    if (!fs::exists(g.file)) r.fail(n["file"], "problem file not found: " + g.file);
+    std::error_code ec;  // a name too long for the file system is "not found", not an exception
+    if (!fs::exists(g.file, ec)) r.fail(n["file"], "problem file not found: " + htamp::quoted(g.file));
   }
   if (n["require"]) {
     double q = r.number(n["require"], "require");
@@ -71,7 +73,7 @@ Experiment load_experiment_string(const std::string& yaml, const std::string& so
   Experiment e;
   e.source = source_name;
   if (!root["name"]) r.fail(root, "the experiment needs a name");
-  e.name = r.text(root["name"], "name");
+  e.name = r.name(root["name"], "name");
   if (root["timeout"]) {
     e.timeout = r.number(root["timeout"], "timeout");
     if (e.timeout <= 0) r.fail(root["timeout"], "timeout must be positive (seconds)");
@@ -94,11 +96,7 @@ Experiment load_experiment_string(const std::string& yaml, const std::string& so
 }
 
 Experiment load_experiment_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open experiment file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_experiment_string(buffer.str(), path, fs::path(path).parent_path().string());
+  return load_experiment_string(read_text_file(path), path, fs::path(path).parent_path().string());
 }
 
 }  // namespace htamp::harness

@@ -10,6 +10,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "core/deadline.h"
 #include "motion/seeded_state_sampler.h"
 
 namespace htamp::motion {
@@ -39,8 +40,10 @@ RrtConnectResult plan_rrt_connect(const ob::SpaceInformationPtr& si, const std::
     ++checks;
     return params.max_iterations > 0 && checks > params.max_iterations;
   });
-  const ob::PlannerStatus status = planner->solve(
-      ob::plannerOrTerminationCondition(out_of_iterations, ob::timedPlannerTerminationCondition(params.time_budget)));
+  // Not ob::timedPlannerTerminationCondition: its now + seconds overflows for budgets near 1e10 s.
+  const auto end = deadline_after(params.time_budget);
+  const ob::PlannerTerminationCondition out_of_time([end] { return std::chrono::steady_clock::now() >= end; });
+  const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(out_of_iterations, out_of_time));
   out.iterations = checks;
   out.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
   if (out.solved) {

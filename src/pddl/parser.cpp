@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "core/file.h"
 #include "pddl/sexpr.h"
 
 namespace htamp::pddl {
@@ -563,14 +564,6 @@ class ProblemParser {
   Problem problem_;
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot read file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 bool is_subtype(const Domain& domain, TypeId t, TypeId ancestor) {
@@ -604,9 +597,9 @@ Problem parse_problem(std::string_view text, const std::string& file, const Doma
   return p;
 }
 
-Domain read_domain_file(const std::string& path) { return parse_domain(read_file(path), path); }
+Domain read_domain_file(const std::string& path) { return parse_domain(read_text_file(path), path); }
 Problem read_problem_file(const std::string& path, const Domain& domain) {
-  return parse_problem(read_file(path), path, domain);
+  return parse_problem(read_text_file(path), path, domain);
 }
 
 }  // namespace htamp::pddl

@@ -6,10 +6,10 @@
 namespace htamp::pddl {
 
 std::string SExpr::describe() const {
-  if (!is_list) return "'" + symbol + "'";
+  if (!is_list) return htamp::quoted(symbol);
   if (children.empty()) return "an empty list '()'";
   if (children.front().is_list) return "a list '((...'";
-  return "a list '(" + children.front().symbol + " ...'";
+  return "a list " + htamp::quoted("(" + children.front().symbol) + " ...";
 }
 
 namespace {
@@ -95,10 +95,14 @@ class Reader {
       } else if (is_symbol_char(c)) {
         SExpr sym;
         sym.where = here();
+        const size_t start = pos_;
         while (pos_ < text_.size() && is_symbol_char(static_cast<unsigned char>(text_[pos_]))) {
           sym.symbol.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text_[pos_]))));
           advance();
         }
+        if (sym.symbol.size() > kMaxSymbolLength)
+          error(sym.where, "a name longer than " + std::to_string(kMaxSymbolLength) + " characters: " +
+                               htamp::quoted(text_.substr(start, pos_ - start)));
         stack.back().children.push_back(std::move(sym));
       } else {
         char code[8];

@@ -27,6 +27,8 @@ struct SExpr {
 
 // Deepest nesting accepted; deeper input is refused rather than risking the stack.
 inline constexpr int kMaxNesting = 256;
+// Longest symbol accepted, so that the messages quoting names stay short.
+inline constexpr size_t kMaxSymbolLength = 256;
 
 // Reads exactly one top-level list from `text` (comments after ';' are skipped).
 // Throws InputError with file:line:column on bad characters, unbalanced parentheses,

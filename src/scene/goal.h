@@ -13,4 +13,8 @@ namespace htamp::scene {
 // names are checked against the problem later (validate_problem). Throws InputError at `where`.
 std::vector<Literal> parse_goal(const std::string& text, const SourceLocation& where);
 
+// The goal without repeated literals (same predicate, arguments and sign; the first is kept): a literal
+// written twice would otherwise ask the planner for two goal slots of one object.
+std::vector<Literal> without_repeats(const std::vector<Literal>& goal);
+
 }  // namespace htamp::scene

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/file.h"
 #include "core/yaml_reader.h"
 #include "scene/fixed_objects.h"
 #include "scene/goal.h"
@@ -92,7 +93,7 @@ Features read_features(const Reader& r, const YAML::Node& n) {
   if (!n.IsSequence()) r.fail(n, "features must be a list, e.g. [big, heavy]");
   Features f;
   for (const auto& item : n) {
-    const std::string name = r.text(item, "feature");
+    const std::string name = r.name(item, "feature");
     if (name == "big") f.big = true;
     else if (name == "small") f.small = true;
     else if (name == "heavy") f.heavy = true;
@@ -118,7 +119,7 @@ PlannedPosition read_position(const Reader& r, const YAML::Node& n, const std::s
   auto v = r.numbers(n["position"], what + " position", 2, 3);
   p.xyz = {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
   p.has_z = v.size() == 3;
-  if (n["on"]) { p.on = r.text(n["on"], what + " on"); p.on_node = n["on"]; }
+  if (n["on"]) { p.on = r.name(n["on"], what + " on"); p.on_node = n["on"]; }
   return p;
 }
 
@@ -127,9 +128,9 @@ FixedObject read_fixed(const Reader& r, const YAML::Node& n, const Table& table)
   FixedObject o;
   o.where = r.at(n);
   if (!n["name"]) r.fail(n, "fixed object: missing 'name'");
-  o.name = r.text(n["name"], "fixed object name");
+  o.name = r.name(n["name"], "fixed object name");
   const std::string what = "fixed object '" + o.name + "'";
-  const std::string type = n["type"] ? r.text(n["type"], what + " type") : "box";
+  const std::string type = n["type"] ? r.name(n["type"], what + " type") : "box";
   if (type == "box") {
     o.kind = FixedKind::Box;
     r.check_keys(n, {"name", "type", "position", "yaw", "size", "color"}, what);
@@ -150,7 +151,7 @@ FixedObject read_fixed(const Reader& r, const YAML::Node& n, const Table& table)
     if (n["wall_thickness"]) t.wall_thickness = r.number(n["wall_thickness"], what + " wall_thickness");
     if (n["wall_height"]) t.wall_height = r.number(n["wall_height"], what + " wall_height");
     if (n["capacity"]) t.capacity = r.integer(n["capacity"], what + " capacity");
-    if (n["region"]) t.region = r.text(n["region"], what + " region");
+    if (n["region"]) t.region = r.name(n["region"], what + " region");
     auto v = r.numbers(n["size"], what + " size (outer x, y; the height follows from floor and walls)", 2, 2);
     o.size = {v[0], v[1], tray_height(t)};
   } else {
@@ -184,9 +185,9 @@ PendingMovable read_movable(const Reader& r, const YAML::Node& n, const GraspPol
   MovableObject& o = pm.object;
   o.where = r.at(n);
   if (!n["name"]) r.fail(n, "movable object: missing 'name'");
-  o.name = r.text(n["name"], "movable object name");
+  o.name = r.name(n["name"], "movable object name");
   const std::string what = "object '" + o.name + "'";
-  const std::string shape = n["shape"] ? r.text(n["shape"], what + " shape") : "box";
+  const std::string shape = n["shape"] ? r.name(n["shape"], what + " shape") : "box";
   if (shape == "box") {
     o.shape = ShapeKind::Box;
     r.check_keys(n, {"name", "shape", "size", "position", "yaw", "on", "mass", "friction", "color", "features", "grasps"}, what);
@@ -228,10 +229,10 @@ Region read_region(const Reader& r, const YAML::Node& n, const std::string& what
   if (placement) {
     r.check_keys(n, {"name", "on", "center", "size", "yaw", "capacity", "stacking", "clearance"}, what);
     if (!n["name"]) r.fail(n, what + ": missing 'name'");
-    g.name = r.text(n["name"], what + " name");
+    g.name = r.name(n["name"], what + " name");
   } else {
     r.check_keys(n, {"name", "center", "size", "yaw"}, what);
-    if (n["name"]) g.name = r.text(n["name"], what + " name");
+    if (n["name"]) g.name = r.name(n["name"], what + " name");
   }
   const std::string label = g.name.empty() ? what : "region '" + g.name + "'";
   if (!n["center"] || !n["size"]) r.fail(n, label + ": needs 'center' [x, y] and 'size' [x, y]");
@@ -242,7 +243,7 @@ Region read_region(const Reader& r, const YAML::Node& n, const std::string& what
   const double yaw = n["yaw"] ? r.number(n["yaw"], label + " yaw") : 0.0;
   g.pose = upright_pose(c[0], c[1], 0.0, yaw);  // z set once the support is known
   if (placement) {
-    if (n["on"]) g.support = r.text(n["on"], label + " on");
+    if (n["on"]) g.support = r.name(n["on"], label + " on");
     if (n["capacity"]) {
       g.capacity = r.integer(n["capacity"], label + " capacity");
       if (g.capacity < -1) r.fail(n["capacity"], label + ": capacity must be -1 (unlimited) or >= 0");
@@ -310,7 +311,7 @@ Problem parse_problem(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) r.fail(root, "a problem file must be a YAML mapping (name:, movable:, goal:, ...)");
   r.check_keys(root, {"name", "description", "table", "grasps", "robot", "fixed", "movable", "regions",
                       "reachability", "goal"}, "the problem");
-  if (root["name"]) p.name = r.text(root["name"], "name");
+  if (root["name"]) p.name = r.name(root["name"], "name");
   if (root["description"]) p.description = r.text(root["description"], "description");
   if (root["table"]) read_table(r, root["table"], p.table);
   if (root["grasps"]) p.grasps = read_grasps(r, root["grasps"], p.grasps);
@@ -377,6 +378,7 @@ Problem parse_problem(const YAML::Node& root, const std::string& source) {
         p.goal.insert(p.goal.end(), lits.begin(), lits.end());
       }
     }
+    p.goal = without_repeats(p.goal);
   }
   validate_problem(p);
   return p;
@@ -433,11 +435,7 @@ Problem load_problem_string(const std::string& yaml, const std::string& source_n
 }
 
 Problem load_problem_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot open problem file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_problem_string(buffer.str(), path);
+  return load_problem_string(read_text_file(path), path);
 }
 
 std::string write_problem_yaml(const Problem& p) {

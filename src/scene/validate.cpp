@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "scene/fixed_objects.h"
 #include "scene/overlap.h"
@@ -14,6 +15,17 @@ namespace {
 
 [[noreturn]] void fail(const SourceLocation& where, const std::string& what) { throw InputError(where, what); }
 
+constexpr double kMaxObjectSize = 1.0;   // m, any side of a movable object
+constexpr double kMaxObjectMass = 50.0;  // kg
+constexpr double kMaxFriction = 10.0;
+constexpr double kMaxFixedHeight = 3.0;  // m
+
+std::string shortest(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 // Names appear in s-expression goals, so they must be plain symbols.
 void check_name(const std::string& name, const SourceLocation& where, const std::string& what) {
   if (name.empty()) fail(where, what + ": empty name");
@@ -22,6 +34,14 @@ void check_name(const std::string& name, const SourceLocation& where, const std:
     const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
     if (!ok) fail(where, what + " '" + name + "': names may only use letters, digits, '_', '-' and '.'");
   }
+}
+
+UprightSolid footprint_of(const Region& g) {
+  UprightSolid rect;
+  rect.center = g.pose.translation().head<2>();
+  rect.yaw = yaw_of(g.pose);
+  rect.half = 0.5 * g.size;
+  return rect;
 }
 
 Pose table_pose(const Table& t) {
@@ -77,6 +97,9 @@ void check_fixed(const Problem& p) {
   for (const FixedObject& f : p.fixed) {
     validate_fixed_parameters(f);
     if (!is_upright(f.pose)) fail(f.where, "fixed object '" + f.name + "' must stand upright (only yaw is allowed)");
+    if (!f.pose.translation().allFinite()) fail(f.where, "fixed object '" + f.name + "': position is not finite");
+    if (!(f.size.z() <= kMaxFixedHeight))
+      fail(f.where, "fixed object '" + f.name + "': height above " + shortest(kMaxFixedHeight) + " m");
     if (f.parts.empty()) fail(f.where, "fixed object '" + f.name + "' has no geometry (not expanded)");
     const double bottom = f.pose.translation().z() - 0.5 * f.size.z();
     if (std::abs(bottom - p.table.top_z) > kRestTolerance)
@@ -96,6 +119,11 @@ void check_movable(const Problem& p) {
       fail(m.where, what + ": a cylinder's size must be (diameter, diameter, height)");
     if (!(m.mass > 0)) fail(m.where, what + ": mass must be positive");
     if (!(m.friction > 0)) fail(m.where, what + ": friction must be positive");
+    // Beyond these the physics diverges or the object is no thing a YuMi hand picks up.
+    if (!(m.size.maxCoeff() <= kMaxObjectSize))
+      fail(m.where, what + ": size above " + shortest(kMaxObjectSize) + " m");
+    if (!(m.mass <= kMaxObjectMass)) fail(m.where, what + ": mass above " + shortest(kMaxObjectMass) + " kg");
+    if (!(m.friction <= kMaxFriction)) fail(m.where, what + ": friction above " + shortest(kMaxFriction));
     if (!is_upright(m.pose)) fail(m.where, what + " must stand upright (only yaw is allowed)");
     if (!m.pose.translation().allFinite()) fail(m.where, what + ": position is not finite");
     const GraspPolicy& g = p.grasp_policy(m);
@@ -157,11 +185,8 @@ void check_regions(const Problem& p) {
     if (!(g.clearance > 0)) fail(g.where, what + ": clearance must be positive");
     if (!is_upright(g.pose)) fail(g.where, what + " must be horizontal");
     if (g.support == "table") {
-      UprightSolid rect;
-      rect.center = g.pose.translation().head<2>();
-      rect.yaw = yaw_of(g.pose);
-      rect.half = 0.5 * g.size;
-      if (!footprint_inside(rect, table_pose(p.table), p.table.size, kRestTolerance)) fail(g.where, what + " is (partly) off the table");
+      if (!footprint_inside(footprint_of(g), table_pose(p.table), p.table.size, kRestTolerance))
+        fail(g.where, what + " is (partly) off the table");
       if (std::abs(g.pose.translation().z() - p.table.top_z) > kRestTolerance) fail(g.where, what + " is not on the table's surface");
     } else if (!p.find_fixed(g.support)) {
       fail(g.where, what + " lies on unknown support '" + g.support + "'");
@@ -185,12 +210,8 @@ void check_regions(const Problem& p) {
   }
   for (const auto* list : {&p.reach.left, &p.reach.right, &p.reach.both}) {
     for (const Region& g : *list) {
-      UprightSolid rect;
-      rect.center = g.pose.translation().head<2>();
-      rect.yaw = yaw_of(g.pose);
-      rect.half = 0.5 * g.size;
       if (!(g.size.x() > 0 && g.size.y() > 0)) fail(g.where, "reachability area '" + g.name + "': size must be positive");
-      if (!footprint_inside(rect, table_pose(p.table), p.table.size, kRestTolerance))
+      if (!footprint_inside(footprint_of(g), table_pose(p.table), p.table.size, kRestTolerance))
         fail(g.where, "reachability area '" + g.name + "' is (partly) off the table");
     }
   }
@@ -201,14 +222,17 @@ void check_goal(const Problem& p) {
   for (const MovableObject& m : p.movable) objects.push_back(m.name);
   for (const Region& g : p.regions) regions.push_back(g.name);
   for (const Literal& lit : p.goal) {
+    for (const std::string& arg : lit.args)
+      if (arg.size() > kQuoteLimit && !p.find_movable(arg) && !p.find_region(arg) && !p.find_fixed(arg))
+        fail(lit.where, "goal: unknown name " + htamp::quoted(arg));
     const std::string what = "goal " + lit.to_string();
     auto object = [&](const std::string& name) {
       if (p.find_movable(name)) return;
-      if (p.find_fixed(name)) fail(lit.where, what + ": '" + name + "' is a fixed object; goals are about movable objects");
-      fail(lit.where, what + ": unknown object '" + name + "' (objects: " + list_names(objects) + ")");
+      if (p.find_fixed(name)) fail(lit.where, what + ": " + htamp::quoted(name) + " is a fixed object; goals are about movable objects");
+      fail(lit.where, what + ": unknown object " + htamp::quoted(name) + " (objects: " + list_names(objects) + ")");
     };
     auto region = [&](const std::string& name) {
-      if (!p.find_region(name)) fail(lit.where, what + ": unknown region '" + name + "' (regions: " + list_names(regions) + ")");
+      if (!p.find_region(name)) fail(lit.where, what + ": unknown region " + htamp::quoted(name) + " (regions: " + list_names(regions) + ")");
     };
     switch (lit.predicate) {
       case Literal::Predicate::OnRegion:
@@ -224,10 +248,54 @@ void check_goal(const Problem& p) {
       case Literal::Predicate::Holding: {
         const std::string& arm = lit.args[0];
         if (arm != "left" && arm != "right" && (arm.size() < 2 || arm[0] != '?'))
-          fail(lit.where, what + ": the arm must be left, right or a ?variable, got '" + arm + "'");
+          fail(lit.where, what + ": the arm must be left, right or a ?variable, got " + htamp::quoted(arm));
         object(lit.args[1]);
         break;
       }
+    }
+  }
+}
+
+// Why literals `a` and `b` (names checked) cannot hold at once, or "" when they can.
+std::string conflict(const Problem& p, const Literal& a, const Literal& b) {
+  using P = Literal::Predicate;
+  const bool region_a = a.predicate == P::OnRegion || a.predicate == P::InRegion;
+  const bool region_b = b.predicate == P::OnRegion || b.predicate == P::InRegion;
+  if (a.predicate == b.predicate && a.args == b.args) return a.negated != b.negated ? "a literal and its negation" : "";
+  if (a.negated || b.negated) return "";
+  const std::string& xa = a.predicate == P::Holding ? a.args[1] : a.args[0];
+  const std::string& xb = b.predicate == P::Holding ? b.args[1] : b.args[0];
+  if (region_a && region_b && xa == xb &&
+      !footprints_overlap(footprint_of(*p.find_region(a.args[1])), footprint_of(*p.find_region(b.args[1])), 0.0))
+    return "one object in two regions that do not overlap";
+  if (a.predicate == P::On && b.predicate == P::On) {
+    if (xa == xb) return "one object directly on two objects";
+    if (a.args[0] == b.args[1] && a.args[1] == b.args[0]) return "two objects each on the other";
+  }
+  if ((a.predicate == P::On && b.predicate == P::OnRegion) || (a.predicate == P::OnRegion && b.predicate == P::On))
+    if (xa == xb) return "one object directly on an object and directly on a region's surface";
+  if (a.predicate == P::Holding && b.predicate == P::Holding) {
+    const bool named = a.args[0][0] != '?' && b.args[0][0] != '?';
+    if (xa == xb && named) return "one object held by both arms";
+    if (xa != xb && named && a.args[0] == b.args[0]) return "one arm holding two objects";
+  }
+  if ((a.predicate == P::Holding) != (b.predicate == P::Holding) && xa == xb)
+    return "an object held in the hand and resting somewhere";
+  return "";
+}
+
+// Contradictory goals are refused here rather than searched for until the time limit.
+void check_goal_consistency(const Problem& p) {
+  int held = 0;
+  for (size_t j = 0; j < p.goal.size(); ++j) {
+    const Literal& b = p.goal[j];
+    if (b.predicate == Literal::Predicate::Holding && !b.negated && ++held > 2)
+      fail(b.where, "goal " + b.to_string() + ": more than two objects held by two arms");
+    for (size_t i = 0; i < j; ++i) {
+      const Literal& a = p.goal[i];
+      const std::string why = conflict(p, a, b);
+      if (!why.empty())
+        fail(b.where, "goal " + b.to_string() + " contradicts " + a.to_string() + " (" + a.where.to_string() + "): " + why);
     }
   }
 }
@@ -251,6 +319,7 @@ void validate_problem(const Problem& p) {
   check_overlaps(p);
   check_regions(p);
   check_goal(p);
+  check_goal_consistency(p);
   check_robot(p);
 }
 

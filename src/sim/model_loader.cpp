@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file.h"
 
 namespace htamp::sim {
 namespace {
@@ -48,12 +49,6 @@ ModelPtr compile_mjcf(const MjcfFile& main, const std::vector<MjcfFile>& include
   return ModelPtr(m);
 }
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(SourceLocation{path, 0, 0}, "cannot read file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text_file(const std::string& path) { return htamp::read_text_file(path); }
 
 }  // namespace htamp::sim

@@ -1,11 +1,12 @@
 #include "sim/plan_json.h"
 
+#include <climits>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "sim/model_loader.h"
+#include "core/file.h"
 
 namespace htamp::sim {
 namespace {
@@ -26,6 +27,93 @@ SourceLocation location_of_offset(const std::string& source, const std::string& 
     }
   }
   return SourceLocation{source, line, column};
+}
+
+// Builds the document like json::parse while keeping the path of the value being read, so that a
+// malformed text or a number beyond a double's range (1e400) is reported at file:line:column with its path.
+class PathTrackingSax {
+ public:
+  explicit PathTrackingSax(json& root) : dom_(root, false) {}
+
+  bool null() { return next(), dom_.null(); }
+  bool boolean(bool v) { return next(), dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return next(), dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return next(), dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return next(), dom_.number_float(v, s); }
+  bool string(json::string_t& v) { return next(), dom_.string(v); }
+  bool binary(json::binary_t& v) { return next(), dom_.binary(v); }
+  bool start_object(std::size_t n) {
+    next();
+    frames_.push_back({false, -1, ""});
+    return dom_.start_object(n);
+  }
+  bool key(json::string_t& k) {
+    frames_.back().key = k;
+    return dom_.key(k);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    return dom_.end_object();
+  }
+  bool start_array(std::size_t n) {
+    next();
+    frames_.push_back({true, -1, ""});
+    return dom_.start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    return dom_.end_array();
+  }
+  template <class Exception>
+  bool parse_error(std::size_t offset, const std::string& token, const Exception& e) {
+    offset_ = offset;
+    token_ = token;
+    out_of_range_ = e.id == 406;
+    message_ = e.what();
+    return false;
+  }
+
+  std::size_t offset() const { return offset_; }
+  // Where the error is: the value after the last one read ("steps[2].times[3]", "plan" at the top).
+  std::string path() const {
+    std::string p;
+    for (const Frame& f : frames_) {
+      // The innermost array's next element is the one being read; outer ones are inside their current one.
+      if (f.array) p += "[" + std::to_string(&f == &frames_.back() ? f.index + 1 : f.index) + "]";
+      else if (!f.key.empty()) p += (p.empty() ? "" : ".") + (f.key.size() <= kQuoteLimit ? f.key : htamp::quoted(f.key));
+    }
+    return p.empty() ? "plan" : p;
+  }
+  std::string message() const {
+    if (out_of_range_) return "number " + htamp::quoted(token_) + " is beyond the range of a double";
+    // nlohmann's message ends with the whole token ("; last read: '...'"): quote a bounded prefix instead.
+    const std::size_t cut = message_.find("; last read:");
+    return message_.substr(0, cut) + (cut == std::string::npos ? "" : "; last read " + htamp::quoted(token_));
+  }
+
+ private:
+  struct Frame {
+    bool array;
+    long index;        // of the last element read (arrays)
+    std::string key;   // of the member being read (objects)
+  };
+  void next() {
+    if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+  }
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  std::vector<Frame> frames_;
+  std::size_t offset_ = 0;
+  std::string token_, message_;
+  bool out_of_range_ = false;
+};
+
+json parse_json_text(const std::string& text, const std::string& source) {
+  json root;
+  PathTrackingSax sax(root);
+  if (!json::sax_parse(text, &sax))
+    throw InputError(location_of_offset(source, text, sax.offset() > 0 ? sax.offset() - 1 : 0),
+                     "malformed JSON at " + sax.path() + ": " + sax.message());
+  return root;
 }
 
 // Reads fields of one JSON object and reports errors with the field's path, e.g. "steps[2].times".
@@ -75,7 +163,7 @@ class Reader {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       bool ok = false;
       for (const char* k : known) ok = ok || it.key() == k;
-      if (!ok) fail(path, "unknown field '" + it.key() + "'");
+      if (!ok) fail(path, "unknown field " + htamp::quoted(it.key()));
     }
   }
 
@@ -83,12 +171,20 @@ class Reader {
   std::string source_;
 };
 
+// A JSON integer in 0..INT_MAX, or -1 (get<int> would wrap 2^32 + 1 to 1).
+int small_integer(const json& v) {
+  if (!v.is_number_integer()) return -1;
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= INT_MAX ? static_cast<int>(v.get<std::uint64_t>()) : -1;
+  const std::int64_t i = v.get<std::int64_t>();
+  return i >= 0 && i <= INT_MAX ? static_cast<int>(i) : -1;
+}
+
 PlanArm parse_arm(const Reader& r, const json& v, const std::string& path, bool allow_both) {
   std::string s = r.string_at(v, path);
   if (s == "left") return PlanArm::Left;
   if (s == "right") return PlanArm::Right;
   if (s == "both" && allow_both) return PlanArm::Both;
-  r.fail(path, "'" + s + "' is not " + (allow_both ? "left, right or both" : "left or right"));
+  r.fail(path, htamp::quoted(s) + " is not " + (allow_both ? "left, right or both" : "left or right"));
 }
 
 PlanStep parse_step(const Reader& r, const json& j, const std::string& path) {
@@ -98,8 +194,8 @@ PlanStep parse_step(const Reader& r, const json& j, const std::string& path) {
   if (j.contains("action")) s.action = r.string_at(j["action"], path + ".action");
   if (j.contains("action_index")) {
     const json& v = j["action_index"];
-    if (!v.is_number_integer() || v.get<int>() < 0) r.fail(path + ".action_index", "must be a non-negative integer");
-    s.action_index = v.get<int>();
+    s.action_index = small_integer(v);
+    if (s.action_index < 0) r.fail(path + ".action_index", "must be an integer in 0..2^31-1");
   }
   if (j.contains("object")) s.object = r.string_at(j["object"], path + ".object");
 
@@ -135,7 +231,7 @@ PlanStep parse_step(const Reader& r, const json& j, const std::string& path) {
     std::string cmd = r.string_at(r.member(j, path, "command"), path + ".command");
     if (cmd == "open") s.command = GripperCommand::Open;
     else if (cmd == "close") s.command = GripperCommand::Close;
-    else r.fail(path + ".command", "'" + cmd + "' is not open or close");
+    else r.fail(path + ".command", htamp::quoted(cmd) + " is not open or close");
     if (j.contains("opening")) {
       if (s.command == GripperCommand::Close) r.fail(path + ".opening", "only an open command takes an opening");
       double o = r.number_at(j["opening"], path + ".opening");
@@ -150,7 +246,7 @@ PlanStep parse_step(const Reader& r, const json& j, const std::string& path) {
     s.duration = r.number_at(r.member(j, path, "duration"), path + ".duration");
     if (s.duration <= 0) r.fail(path + ".duration", "must be > 0");
   } else {
-    r.fail(path + ".type", "'" + type + "' is not trajectory, gripper or wait");
+    r.fail(path + ".type", htamp::quoted(type) + " is not trajectory, gripper or wait");
   }
   return s;
 }
@@ -158,20 +254,14 @@ PlanStep parse_step(const Reader& r, const json& j, const std::string& path) {
 }  // namespace
 
 HybridPlan parse_plan_json(const std::string& text, const std::string& source_name) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(location_of_offset(source_name, text, e.byte > 0 ? e.byte - 1 : 0),
-                     std::string("malformed JSON: ") + e.what());
-  }
+  const json root = parse_json_text(text, source_name);
   Reader r(source_name);
   if (!root.is_object()) r.fail("plan", "must be a JSON object");
   r.only_known_fields(root, "plan", {"format", "version", "problem", "joints", "initial", "steps"});
   std::string format = r.string_at(r.member(root, "plan", "format"), "format");
-  if (format != kFormat) r.fail("format", "is '" + format + "', expected '" + kFormat + "'");
+  if (format != kFormat) r.fail("format", "is " + htamp::quoted(format) + ", expected '" + kFormat + "'");
   const json& version = r.member(root, "plan", "version");
-  if (!version.is_number_integer() || version.get<int>() != kVersion)
+  if (small_integer(version) != kVersion)
     r.fail("version", "unsupported (this executor reads version " + std::to_string(kVersion) + ")");
 
   HybridPlan plan;
@@ -212,7 +302,7 @@ HybridPlan parse_plan_json(const std::string& text, const std::string& source_na
   return plan;
 }
 
-HybridPlan read_plan_file(const std::string& path) { return parse_plan_json(read_text_file(path), path); }
+HybridPlan read_plan_file(const std::string& path) { return parse_plan_json(htamp::read_text_file(path), path); }
 
 std::string plan_to_json(const HybridPlan& plan) {
   json root;

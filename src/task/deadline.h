@@ -4,6 +4,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "core/deadline.h"
+
 namespace htamp::task {
 
 class TimeoutError : public std::runtime_error {
@@ -17,9 +19,7 @@ class Deadline {
 
   // No limit.
   Deadline() = default;
-  explicit Deadline(double seconds)
-      : limited_(seconds > 0),
-        end_(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds))) {}
+  explicit Deadline(double seconds) : limited_(seconds > 0), end_(deadline_after(seconds)) {}
 
   bool expired() const { return limited_ && Clock::now() >= end_; }
   void check() const {

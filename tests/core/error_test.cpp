@@ -14,3 +14,16 @@ TEST(InputError, OmitsUnknownParts) {
   EXPECT_STREQ(htamp::InputError({"", 0, 0}, "bad").what(), "<input>: bad");
   EXPECT_STREQ(htamp::InputError("plain").what(), "plain");
 }
+
+TEST(Quoted, ShortTokensAreQuotedWhole) {
+  EXPECT_EQ(htamp::quoted("tray"), "'tray'");
+  EXPECT_EQ(htamp::quoted(""), "''");
+  EXPECT_EQ(htamp::quoted(std::string(htamp::kQuoteLimit, 'x')), "'" + std::string(htamp::kQuoteLimit, 'x') + "'");
+}
+
+TEST(Quoted, AMegabyteTokenIsCutToABoundedPrefixWithItsLength) {
+  const std::string token(1 << 20, 'a');
+  const std::string q = htamp::quoted(token);
+  EXPECT_LE(q.size(), htamp::kQuoteLimit + 32);
+  EXPECT_EQ(q, "'" + std::string(htamp::kQuoteLimit, 'a') + "...' (1048576 bytes)");
+}

@@ -147,6 +147,7 @@ TEST(Ik, SolutionsRespectLimitsNearTheBoundary) {
   std::mt19937_64 rng(12);
   const IkSolver s(model(), Arm::Left);
   const ArmChain& c = s.kinematics().chain();
+  int solved = 0;
   for (int i = 0; i < 50; ++i) {
     ArmConfig q = random_config(c, rng);
     const int k = i % kArmDof;
@@ -156,7 +157,11 @@ TEST(Ik, SolutionsRespectLimitsNearTheBoundary) {
     r.seed = static_cast<uint64_t>(i);
     const IkResult res = s.solve(r);
     for (const ArmConfig& sol : res.solutions) expect_valid(s, r, sol);
+    solved += !res.solutions.empty();
   }
+  // Every target is the pose of a valid configuration, so IK must find most of them; otherwise the loop
+  // above checks nothing.
+  EXPECT_GE(solved, 45) << "of 50 reachable targets near a joint limit";
 }
 
 TEST(Ik, DeterministicForASeed) {

@@ -87,6 +87,29 @@ TEST(Experiment, BadInputNamesFileLineAndProblem) {
   }
 }
 
+TEST(Experiment, NumbersMustBeFiniteAndALongTimeoutIsAccepted) {
+  EXPECT_EQ(load_experiment_string("name: x\ntimeout: 1e10\ngroups: [{label: a, clutter: {objects: 15}}]\n", "exp.yaml", "")
+                .timeout,
+            1e10);
+  for (const char* t : {".inf", ".nan", "1e400"})
+    EXPECT_NE(error_of(std::string("name: x\ntimeout: ") + t + "\ngroups: [{label: a, clutter: {objects: 15}}]\n")
+                  .find("exp.yaml:2:10: timeout must be a"),
+              std::string::npos)
+        << t;
+}
+
+TEST(Experiment, AMegabyteTokenIsQuotedByABoundedPrefix) {
+  const std::string huge(1 << 20, 'x');
+  for (const std::string& yaml : {"name: " + huge + "\ngroups: [{label: a, clutter: {objects: 15}}]\n",
+                                  "name: x\ngroups: [{label: a, file: " + huge + "}]\n",
+                                  // YAML refuses keys over 1024 bytes itself
+                                  "name: x\n" + std::string(200, 'x') + ": 1\ngroups: [{label: a, clutter: {objects: 15}}]\n"}) {
+    const std::string e = error_of(yaml);
+    EXPECT_LT(e.size(), 600u) << e.substr(0, 600);
+    EXPECT_NE(e.find("xxx...' ("), std::string::npos) << e.substr(0, 600);
+  }
+}
+
 TEST(Experiment, MissingFileIsAnInputError) {
   EXPECT_THROW(load_experiment_file("/nonexistent/exp.yaml"), InputError);
 }

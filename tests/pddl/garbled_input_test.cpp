@@ -3,6 +3,7 @@
 // Whatever parses is also grounded, under a short deadline. Run under ASan/UBSan to catch memory errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -17,10 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The test's data is in the repository: a file that does not open, or is empty, fails the test.
 std::string read(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open test data " + p.string());
   std::stringstream s;
   s << in.rdbuf();
+  if (s.str().empty()) throw std::runtime_error("empty test data " + p.string());
   return s.str();
 }
 
@@ -89,19 +93,21 @@ std::vector<Pair> inputs() {
   out.push_back({read(data / "blocks-domain.pddl"), read(data / "blocks-3.pddl"), "blocks-3"});
   out.push_back({read(data / "gripper-domain.pddl"), read(data / "gripper-4.pddl"), "gripper-4"});
   out.push_back({read(data / "adl-domain.pddl"), read(data / "adl-problem.pddl"), "adl"});
-  fs::path ipc = fs::path(HTAMP_SHARED_DIR) / "benchmarks" / "ipc";
-  if (fs::is_directory(ipc)) {
-    for (const auto& dir : fs::directory_iterator(ipc)) {
-      if (!fs::exists(dir.path() / "domain.pddl")) continue;
-      for (int i : {1, 2, 21})
-        if (fs::exists(dir.path() / "instances" / ("instance-" + std::to_string(i) + ".pddl")))
-          out.push_back({read(dir.path() / "domain.pddl"),
-                         read(dir.path() / "instances" / ("instance-" + std::to_string(i) + ".pddl")),
-                         dir.path().filename().string() + "/" + std::to_string(i)});
-    }
+  // IPC instances copied into the repository (tests/pddl/data/ipc/README.md names their source).
+  for (const auto& dir : fs::directory_iterator(data / "ipc")) {
+    if (!dir.is_directory()) continue;
+    for (const auto& inst : fs::directory_iterator(dir.path() / "instances"))
+      out.push_back({read(dir.path() / "domain.pddl"), read(inst.path()),
+                     dir.path().filename().string() + "/" + inst.path().stem().string()});
   }
+  // Sorted, so the garbling (one seeded generator over all inputs) does not depend on directory order.
+  std::sort(out.begin(), out.end(), [](const Pair& a, const Pair& b) { return a.name < b.name; });
   return out;
 }
+
+// 3 small pairs plus the 19 IPC instances in tests/pddl/data/ipc (1, 2 and 21 of 7 domains; the gripper
+// domains have 20).
+constexpr size_t kInputs = 3 + 19;
 
 TEST(GarbledInput, TruncatedFilesGiveCleanErrors) {
   Garbler g(20240601);
@@ -123,10 +129,13 @@ TEST(GarbledInput, MutatedFilesGiveCleanErrors) {
   }
 }
 
-TEST(GarbledInput, BenchmarksAreAvailableForTheFullSweep) {
-  fs::path ipc = fs::path(HTAMP_SHARED_DIR) / "benchmarks" / "ipc";
-  if (!fs::is_directory(ipc)) GTEST_SKIP() << "no benchmark folder at " << ipc << ": only the repository's files were garbled";
-  EXPECT_GT(inputs().size(), 3u);
+TEST(GarbledInput, EveryInputFileOpensAndIsGarbled) {
+  const std::vector<Pair> in = inputs();  // throws when a file does not open
+  EXPECT_EQ(in.size(), kInputs);
+  for (const Pair& p : in) {
+    EXPECT_NE(p.domain.find("(define"), std::string::npos) << p.name;
+    EXPECT_NE(p.problem.find("(define"), std::string::npos) << p.name;
+  }
 }
 
 }  // namespace

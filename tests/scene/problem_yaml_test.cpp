@@ -125,6 +125,26 @@ TEST(ProblemYaml, BadInputIsReportedWithFileAndLine) {
       {"bad region name", with_line(3, "  - {name: \"mid dle\", center: [0.40, 0.0], size: [0.05, 0.05]}"), 3, "names may only use"},
       {"table not the model's", "table: {top_z: 0.0}\n" + with_line(0, ""), 1, "differs from the robot model's"},
       {"unknown top-level key", "tabel: {top_z: 0.1}\n" + with_line(0, ""), 1, "unknown key 'tabel'"},
+      // Numbers that are not quantities: refused where they are written, not left to diverge in the physics.
+      {"infinite mass", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: .inf}"), 5, "mass must be a finite number"},
+      {"NaN mass", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: .nan}"), 5, "mass must be a finite number"},
+      {"mass beyond a double", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: 1e400}"), 5, "mass must be a"},
+      {"absurd mass", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: 1e30}"), 5, "mass above 50 kg"},
+      {"absurd size", with_line(5, "  - {name: A, size: [0.04, 0.04, 1e300], position: [0.45, -0.2]}"), 5, "size above 1 m"},
+      {"infinite size", with_line(5, "  - {name: A, size: [0.04, .inf, 0.1], position: [0.45, -0.2]}"), 5, "size must be a finite number"},
+      {"infinite position", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [-.inf, -0.2]}"), 5, "position must be a finite number"},
+      {"infinite friction", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], friction: .inf}"), 5, "friction must be a finite number"},
+      {"infinite yaw", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], yaw: .inf}"), 5, "yaw must be a finite number"},
+      {"negative region size", with_line(3, "  - {name: middle, center: [0.40, 0.0], size: [-0.05, 0.05]}"), 3, "size must be positive"},
+      // Goals that cannot hold together: refused at the second literal, naming the first.
+      {"one object on two objects",
+       with_line(6, kBase[5] + "\n  - {name: C, size: [0.04, 0.04, 0.1], position: [0.35, 0.2]}") + "  - (on B C)\n",
+       10, "contradicts (on B A) (bad.yaml:9:5): one object directly on two objects"},
+      {"two objects on each other", with_line(8, "  - (and (on B A) (on A B))"), 8, "each on the other"},
+      {"a literal and its negation", with_line(8, "  - (and (on B A) (not (on B A)))"), 8, "its negation"},
+      {"one object held by both arms", with_line(8, "  - (and (holding left A) (holding right A))"), 8, "held by both arms"},
+      {"one arm holding two objects", with_line(8, "  - (and (holding left A) (holding left B))"), 8, "one arm holding two objects"},
+      {"held and placed", with_line(8, "  - (and (holding ?arm A) (on-region A middle))"), 8, "held in the hand"},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.what);
@@ -159,6 +179,73 @@ movable:
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("forbids stacking"), std::string::npos) << e.what();
     EXPECT_EQ(e.where().line, 5);
+  }
+}
+
+TEST(ProblemYaml, OneObjectInTwoDisjointRegionsIsRefusedAtTheSecondGoal) {
+  const std::string yaml = R"(regions:
+  - {name: left, center: [0.40, 0.2], size: [0.06, 0.06]}
+  - {name: right, center: [0.40, -0.2], size: [0.06, 0.06]}
+  - {name: wide, center: [0.40, 0.15], size: [0.06, 0.2]}
+movable:
+  - {name: A, size: [0.04, 0.04, 0.1], position: [0.50, 0.0]}
+goal:
+  - (on-region A left)
+  - (in-region A right)
+)";
+  try {
+    load_problem_string(yaml, "g.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 9) << e.what();
+    EXPECT_NE(std::string(e.what()).find("contradicts (on-region A left) (g.yaml:8:5): one object in two regions"),
+              std::string::npos)
+        << e.what();
+  }
+  // Regions that overlap can both hold the object: not a contradiction.
+  std::string overlapping = yaml;
+  overlapping.replace(overlapping.find("(in-region A right)"), 19, "(in-region A wide)");
+  EXPECT_EQ(load_problem_string(overlapping, "g.yaml").goal.size(), 2u);
+}
+
+TEST(ProblemYaml, AGoalWrittenTwiceIsOneGoal) {
+  // Twice the same literal asked the planner for two goal slots of one object (a 0.15 s problem became
+  // a 20 s time-out).
+  const Problem p = load_problem_string(with_line(8, "  - (on B A)\n  - (on B A)\n  - (and (on B A) (on B A))"), "twice.yaml");
+  ASSERT_EQ(p.goal.size(), 1u);
+  EXPECT_EQ(p.goal[0].to_string(), "(on B A)");
+  EXPECT_EQ(p.goal[0].where.line, 8);
+}
+
+TEST(ProblemYaml, AMegabyteTokenIsQuotedByABoundedPrefix) {
+  const std::string huge(1 << 20, 'x');
+  const std::vector<std::string> cases = {
+      with_line(5, "  - {name: " + huge + ", size: [0.04, 0.04, 0.1], position: [0.45, -0.2]}"),
+      with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], mass: " + huge + "}"),
+      with_line(5, "  - {name: A, shape: " + huge + ", size: [0.04, 0.04, 0.1], position: [0.45, -0.2]}"),
+      with_line(8, "  - (on B " + huge + ")"),
+      with_line(8, "  - (" + huge + " B A)"),
+      with_line(8, "  - (on B A) " + huge),
+  };
+  // YAML itself refuses keys over 1024 bytes; a key of 200 is quoted by its first 60.
+  const std::string long_key = with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], " +
+                                                std::string(200, 'x') + ": 1}");
+  try {
+    load_problem_string(long_key, "big.yaml");
+    ADD_FAILURE() << "long key accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown key 'xxx"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("xxx...' (200 bytes)"), std::string::npos) << e.what();
+  }
+  for (size_t i = 0; i < cases.size(); ++i) {
+    try {
+      load_problem_string(cases[i], "big.yaml");
+      ADD_FAILURE() << "case " << i << " accepted";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_LT(what.size(), 400u) << "case " << i << ": " << what.substr(0, 400);
+      EXPECT_NE(what.find("xxx...' (1048576 bytes)"), std::string::npos) << "case " << i << ": " << what.substr(0, 400);
+    }
   }
 }
 

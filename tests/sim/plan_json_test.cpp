@@ -90,5 +90,40 @@ TEST(PlanJson, WrongFieldsAreNamed) {
   EXPECT_NE(error_of("[1, 2]").find("must be a JSON object"), std::string::npos);
 }
 
+TEST(PlanJson, NumberBeyondADoubleNamesFileLineAndPath) {
+  const std::string e = error_of(R"({"format": "htamp-plan", "version": 1, "problem": {"name": "x", "hash": "h"},
+ "steps": [{"type": "wait", "duration": 1},
+           {"type": "trajectory", "arm": "left", "times": [0, 1e400], "positions": [[0], [1]]}]})");
+  EXPECT_EQ(e.rfind("plan.json:3:", 0), 0u) << e;
+  EXPECT_NE(e.find("steps[1].times[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("'1e400' is beyond the range of a double"), std::string::npos) << e;
+}
+
+TEST(PlanJson, IntegersBeyondAnIntAreRefusedNotWrapped) {
+  const std::string head = R"({"format": "htamp-plan", "version": )";
+  // 2^32 + 1 read as an int is 1, the supported version.
+  EXPECT_NE(error_of(head + R"(4294967297, "problem": {"name": "x", "hash": "h"}, "steps": []})").find("version"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + R"(1, "problem": {"name": "x", "hash": "h"},
+                     "steps": [{"type": "wait", "duration": 1, "action_index": 4294967296}]})")
+                .find("steps[0].action_index"),
+            std::string::npos);
+}
+
+TEST(PlanJson, AMegabyteTokenIsQuotedByABoundedPrefix) {
+  const std::string huge(1 << 20, 'x');
+  const std::string head = R"({"format": "htamp-plan", "version": 1, "problem": {"name": "x", "hash": "h"}, "steps": [)";
+  for (const std::string& text : {head + R"({"type": ")" + huge + R"("}]})", head + R"({"type": "wait", ")" + huge + R"(": 1}]})",
+                                  R"({"format": ")" + huge + R"("})"}) {
+    const std::string e = error_of(text);
+    EXPECT_LT(e.size(), 400u) << e.substr(0, 400);
+    EXPECT_NE(e.find("xxx...' ("), std::string::npos) << e.substr(0, 400);
+  }
+  // Malformed: the JSON reader stops at the first bad byte, and the message quotes what it read.
+  const std::string bare = error_of(head + "[" + huge + "]}");
+  EXPECT_LT(bare.size(), 400u) << bare.substr(0, 400);
+  EXPECT_NE(bare.find("plan.json:1:90: malformed JSON at steps[0][0]"), std::string::npos) << bare.substr(0, 400);
+}
+
 }  // namespace
 }  // namespace htamp::sim

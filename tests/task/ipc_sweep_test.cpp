@@ -55,7 +55,8 @@ std::string list(const std::vector<std::string>& v) {
 class IpcSweep : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::is_directory(kIpc)) GTEST_SKIP() << "no benchmarks at " << kIpc;
+    // The full IPC sets are not in the repository (the fast tests' instances are: tests/pddl/data/ipc).
+    ASSERT_TRUE(fs::is_directory(kIpc)) << "no benchmarks at " << kIpc;
   }
 };
 
