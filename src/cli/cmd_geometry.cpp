@@ -209,7 +209,7 @@ void register_geometry_commands(CLI::App& app, CommandContext& ctx) {
   CLI::App* i = app.add_subcommand("ik", "Inverse kinematics of one arm to a TCP pose; exit 0 solved, 1 no solution");
   i->add_option("--arm", ik->arm, "left or right")->required();
   i->add_option("--solutions", ik->solutions, "how many distinct solutions (default 1)");
-  i->add_option("--seed", ik->seed, "seed of the random restarts (default 0)")->check(unsigned_decimal());
+  i->add_option("--seed", ik->seed, "seed of the random restarts (default 0)")->transform(unsigned_decimal());
   i->add_option("--attempts", ik->attempts, "random restarts (default 64)");
   i->add_option("--urdf", ik->urdf, "robot model (default: $HTAMP_MODEL_DIR or the repository's mjcf/yumi.urdf)");
   i->add_option("pose", ik->pose, "x y z qw qx qy qz after --")->expected(7);
@@ -218,7 +218,7 @@ void register_geometry_commands(CLI::App& app, CommandContext& ctx) {
   auto b = std::make_shared<BenchIkArgs>();
   CLI::App* bi = bench_command(app)->add_subcommand("ik", "IK success rate, errors and time over random reachable TCP poses");
   bi->add_option("--count", b->count, "poses (default 1000)");
-  bi->add_option("--seed", b->seed, "seed (default 1)")->check(unsigned_decimal());
+  bi->add_option("--seed", b->seed, "seed (default 1)")->transform(unsigned_decimal());
   bi->add_option("--urdf", b->urdf, "robot model");
   bi->add_option("--out", b->out, "also write the report to this file");
   bi->callback([b, &ctx] { run_bench_ik(*b, ctx); });

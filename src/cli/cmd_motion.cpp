@@ -407,7 +407,7 @@ void run_bench_motion(const BenchMotionArgs& args, CommandContext& ctx) {
 void register_motion_commands(CLI::App& app, CommandContext& ctx) {
   auto demo = std::make_shared<DemoArgs>();
   CLI::App* d = app.add_subcommand("motion-demo", "Plan one collision-free motion per arm among table objects and print its statistics");
-  d->add_option("--seed", demo->seed, "scene, endpoints and planner seed (default 1)")->check(unsigned_decimal());
+  d->add_option("--seed", demo->seed, "scene, endpoints and planner seed (default 1)")->transform(unsigned_decimal());
   d->add_option("--objects", demo->objects, "objects on the table (default 20)");
   d->add_option("--budget", demo->budget, "RRT-Connect time budget per arm, seconds (default 1)")->check(seconds());
   d->callback([demo, &ctx] { run_demo(*demo, ctx); });
@@ -416,7 +416,7 @@ void register_motion_commands(CLI::App& app, CommandContext& ctx) {
   auto bc = std::make_shared<BenchCollisionArgs>();
   CLI::App* c = bench->add_subcommand("collision", "Full-scene collision checks per second (single thread)");
   c->add_option("--objects", bc->objects, "objects on the table (default 40)");
-  c->add_option("--seed", bc->seed, "seed (default 1)")->check(unsigned_decimal());
+  c->add_option("--seed", bc->seed, "seed (default 1)")->transform(unsigned_decimal());
   c->add_option("--checks", bc->checks, "checks per measurement (default 50000)");
   c->add_option("--out", bc->out, "also write the report to this file");
   c->callback([bc, &ctx] { run_bench_collision(*bc, ctx); });
@@ -424,7 +424,7 @@ void register_motion_commands(CLI::App& app, CommandContext& ctx) {
   auto bm = std::make_shared<BenchMotionArgs>();
   CLI::App* m = bench->add_subcommand("motion", "RRT-Connect over a fixed, seeded set of table queries");
   m->add_option("--queries", bm->queries, "number of queries (default 100)");
-  m->add_option("--seed", bm->seed, "seed (default 1)")->check(unsigned_decimal());
+  m->add_option("--seed", bm->seed, "seed (default 1)")->transform(unsigned_decimal());
   m->add_option("--budget", bm->budget, "time budget per query, seconds (default 1)")->check(seconds());
   m->add_option("--min-objects", bm->min_objects, "fewest objects on the table (default 20)");
   m->add_option("--max-objects", bm->max_objects, "most objects on the table (default 40)");

@@ -43,7 +43,7 @@ void register_scene_commands(CLI::App& app, CommandContext& ctx) {
       "clutter", "Cluttered table (paper section 8): hold the red target among N objects, side grasps only");
   clutter->add_option("--objects,-n", clutter_options->objects, "Objects around the target (15..40 in the paper)")
       ->check(CLI::Range(1, 60));
-  clutter->add_option("--seed,-s", clutter_options->seed, "Random seed (the scene is a function of N and the seed)")->check(unsigned_decimal());
+  clutter->add_option("--seed,-s", clutter_options->seed, "Random seed (the scene is a function of N and the seed)")->transform(unsigned_decimal());
   clutter->add_option("-o,--output", clutter_options->output, "Write the YAML here instead of stdout");
   clutter->callback([clutter_options, &ctx] {
     scene::ClutterParams params;

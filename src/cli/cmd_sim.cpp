@@ -197,7 +197,7 @@ void register_pick_place(CLI::App& app, CommandContext& ctx) {
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("pick-place", "scripted pick-and-place of one box, executed in MuJoCo");
-  cmd->add_option("--seed", args->seed, "object pose seed (default 1)")->check(unsigned_decimal());
+  cmd->add_option("--seed", args->seed, "object pose seed (default 1)")->transform(unsigned_decimal());
   args->physics.add_to(cmd);
   cmd->add_option("--plan-out", args->plan_out, "write the hybrid plan (JSON)");
   cmd->add_option("--problem-out", args->problem_out, "write the problem (YAML)");
@@ -251,7 +251,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   auto pa = std::make_shared<PickArgs>();
   CLI::App* pick = bench->add_subcommand("pick-place", "scripted pick-and-place over seeded object poses");
   pick->add_option("--seeds", pa->seeds, "how many seeds (default 20)");
-  pick->add_option("--first", pa->first, "first seed (default 1)")->check(unsigned_decimal());
+  pick->add_option("--first", pa->first, "first seed (default 1)")->transform(unsigned_decimal());
   pa->physics.add_to(pick);
   pick->add_option("--out", pa->out, "also write the results JSON here");
   pick->callback([pa, &ctx]() {
@@ -305,7 +305,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
   auto sa = std::make_shared<SimArgs>();
   CLI::App* simb = bench->add_subcommand("sim", "physics speed (clutter scene) and rendering throughput");
   simb->add_option("--objects", sa->objects, "clutter objects around the target (default 40)");
-  simb->add_option("--seed", sa->seed, "clutter seed (default 0)")->check(unsigned_decimal());
+  simb->add_option("--seed", sa->seed, "clutter seed (default 0)")->transform(unsigned_decimal());
   simb->add_option("--seconds", sa->seconds, "simulated seconds (default 10)")->check(seconds());
   simb->add_option("--timestep", sa->timestep, "physics timestep (default 0.004)")->check(CLI::PositiveNumber);
   simb->add_option("--frames", sa->frames, "frames rendered at 640x480 (default 100)");

@@ -30,7 +30,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem with HTAMP (task and motion), optionally run it in MuJoCo");
   cmd->add_option("problem", args->problem, "problem file (YAML)")->required();
-  cmd->add_option("--seed,-s", args->seed, "seed of every random choice (default 1)")->check(unsigned_decimal());
+  cmd->add_option("--seed,-s", args->seed, "seed of every random choice (default 1)")->transform(unsigned_decimal());
   cmd->add_option("--timeout,-t", args->timeout, "seconds for planning (default 60; 0: none)")->check(seconds());
   cmd->add_option("--trials", args->trials, "restarts with resampled geometry (default 5)")->check(CLI::Range(1, 1000));
   cmd->add_option("--out,-o", args->out, "write the hybrid plan (JSON) here");

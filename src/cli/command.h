@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -22,12 +23,13 @@ struct CommandContext {
 
 // Validators of the options that CLI11 alone reads wrongly.
 // Unsigned options (seeds, counts): CLI11 converts with strtoull, which reads "-1" as 2^64 - 1 and "010" as 8;
-// only decimal digits are accepted.
+// only decimal digits are accepted, leading zeros dropped (a transform: it rewrites the value).
 inline const CLI::Validator& unsigned_decimal() {
   static const CLI::Validator v(
       [](std::string& s) -> std::string {
         if (s.empty() || s.size() > 20 || s.find_first_not_of("0123456789") != std::string::npos)
           return "expected a non-negative decimal integer, got '" + s.substr(0, 40) + "'";
+        s.erase(0, std::min(s.find_first_not_of('0'), s.size() - 1));  // "010" is ten, not octal eight
         return "";
       },
       "UINT");
