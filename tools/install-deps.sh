@@ -2,8 +2,9 @@
 # Installs every build, test and run-time dependency of htamp from Debian 12 packages.
 # Idempotent: apt-get skips what is already installed. The list is ../shared/notes/deps.md
 # plus the two packages Debian forgets (libqhull-dev for MuJoCo's CMake config, the Boost
-# libraries OMPL links) and CLI11 for the command line; matplotlib draws the reports' figures, and Slurm
-# with munge runs the one-node cluster of the Slurm test (tools/slurm-local.sh).
+# libraries OMPL links) and CLI11 for the command line; matplotlib draws the reports' figures, Slurm
+# with munge runs the one-node cluster of the Slurm test (tools/slurm-local.sh), and clang with its runtime
+# builds the fuzz targets (tools/fuzz.sh).
 set -euo pipefail
 PKGS=(
   cmake g++ make pkg-config
@@ -18,6 +19,7 @@ PKGS=(
   libpng-dev ffmpeg
   python3-matplotlib
   slurmctld slurmd slurm-client munge
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${PKGS[@]}"; do

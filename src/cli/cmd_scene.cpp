@@ -73,9 +73,11 @@ void register_scene_commands(CLI::App& app, CommandContext& ctx) {
       "clutter", "Cluttered table (paper section 8): hold the red target among N objects, side grasps only");
   clutter->add_option("--objects,-n", clutter_options->objects, "Objects around the target (15..40 in the paper)")
       ->check(CLI::Range(1, 60));
-  clutter->add_option("--seed,-s", clutter_options->seed, "Random seed (the scene is a function of N and the seed)");
+  clutter->add_option("--seed,-s", clutter_options->seed, "Random seed (the scene is a function of N and the seed)")
+      ->transform(unsigned_decimal());
   clutter->add_option("--variant", clutter_options->variant,
-                      "Start from the seed's scene of this variant (default 0: the benchmark's scene is the first with a witness)");
+                      "Start from the seed's scene of this variant (default 0: the benchmark's scene is the first with a witness)")
+      ->transform(unsigned_decimal());
   clutter->add_option("-o,--output", clutter_options->output, "Write the YAML here instead of stdout");
   clutter->add_option("--witness", clutter_options->witness,
                       "Also write the scene's witness: a hybrid plan (htamp-plan JSON) that solves it in MuJoCo");

@@ -116,7 +116,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     auto b = std::make_shared<BenchPickArgs>();
     CLI::App* c = bench_command(app)->add_subcommand("pick-query", "cost of the reasoning's pick queries on a cluttered table");
     c->add_option("--objects,-n", b->objects, "N objects around the target (default 25)")->check(CLI::Range(1, 60));
-    c->add_option("--seed,-s", b->seed, "scene and reasoner seed (default 1)");
+    c->add_option("--seed,-s", b->seed, "scene and reasoner seed (default 1)")->transform(unsigned_decimal());
     c->add_option("--out,-o", b->out, "also write the report here");
     c->callback([b, &ctx] { run_bench_pick_query(*b, ctx); });
   }
@@ -132,9 +132,10 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("problem", args->problem, "problem file (YAML)")->required();
   cmd->add_option("--planner", args->planner, "htamp (default) or ap2 (KPIECE over MuJoCo states, grasp problems)")
       ->check(CLI::IsMember(baselines::planner_names()));
-  cmd->add_option("--seed,-s", args->settings.seed, "seed of every random choice (default 1)");
+  cmd->add_option("--seed,-s", args->settings.seed, "seed of every random choice (default 1)")
+      ->transform(unsigned_decimal());
   cmd->add_option("--timeout,-t", args->settings.timeout, "seconds for planning (default 60; 0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(seconds());
   cmd->add_option("--trials", args->settings.trials, "htamp: restarts with resampled geometry (default 5)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--propagations", args->settings.propagations, "ap2: budget in propagation steps (default 6000)")
