@@ -15,6 +15,7 @@
 #include "baselines/planner.h"
 #include "cli/command.h"
 #include "core/error.h"
+#include "geometry/model_paths.h"
 #include "motion/ompl_logging.h"
 #include "reasoning/reasoner.h"
 #include "scene/clutter.h"
