@@ -26,11 +26,12 @@ void send_to_parent(int fd, const std::string& line) {
   }
 }
 
-ChildProcess::ChildProcess(const std::function<void(int fd)>& work, const ProcessLimits& limits) : limits_(limits) {
+ChildProcess::ChildProcess(const std::function<void(int fd)>& work, const ProcessLimits& limits, double first_limit)
+    : limits_(limits), first_limit_(first_limit) {
   int p[2];
   if (::pipe(p) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t parent = ::getpid();
-  start_ = std::chrono::steady_clock::now();
+  start_ = limit_start_ = std::chrono::steady_clock::now();
   pid_ = ::fork();
   if (pid_ < 0) {
     ::close(p[0]);
@@ -102,6 +103,16 @@ bool ChildProcess::read_lines(std::vector<std::string>& lines) {
 
 double ChildProcess::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void ChildProcess::restart_limit() {
+  limit_start_ = std::chrono::steady_clock::now();
+  restarted_ = true;
+}
+
+bool ChildProcess::over_limit() const {
+  const double limit = restarted_ || first_limit_ <= 0 ? limits_.wall_seconds : first_limit_;
+  return limit > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - limit_start_).count() > limit;
 }
 
 void ChildProcess::kill(bool at_limit) {

@@ -38,7 +38,8 @@ class ChildProcess {
  public:
   // Forks; the child runs work(fd) and exits 0 (kChildOutOfMemory / kChildFailed when it throws).
   // Call it from a single-threaded process. Throws std::runtime_error when fork or pipe fails.
-  ChildProcess(const std::function<void(int fd)>& work, const ProcessLimits& limits);
+  // Until restart_limit(), the wall-clock limit is `first_limit` s when positive.
+  ChildProcess(const std::function<void(int fd)>& work, const ProcessLimits& limits, double first_limit = 0);
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
   ChildProcess& operator=(const ChildProcess&) = delete;
@@ -47,7 +48,9 @@ class ChildProcess {
   // Appends the complete lines that are available without blocking; false once the pipe is closed.
   bool read_lines(std::vector<std::string>& lines);
   double elapsed() const;
-  bool over_limit() const { return limits_.wall_seconds > 0 && elapsed() > limits_.wall_seconds; }
+  // The wall-clock limit counts from now on (work before it, e.g. preparing the input, had `first_limit`).
+  void restart_limit();
+  bool over_limit() const;
   // Kills the child (and whatever it started), marking the end as at-limit or by the parent.
   void kill(bool at_limit);
   // Blocks until the child has ended.
@@ -57,7 +60,9 @@ class ChildProcess {
   pid_t pid_ = -1;
   int fd_ = -1;
   ProcessLimits limits_;
-  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point start_, limit_start_;
+  double first_limit_ = 0;
+  bool restarted_ = false;
   std::string partial_;
   ProcessEnd::How killed_ = ProcessEnd::How::Exited;
   bool reaped_ = false;

@@ -62,7 +62,7 @@ const std::vector<std::string>& RunsFolder::sweep_outputs() {
   static const std::vector<std::string> names{"runs.csv",          "runs.jsonl",       "manifest.json", "report.md",
                                               "summary.json",      "plans",            "media",         "success_rate.png",
                                               "success_rate.svg",  "planning_time.png", "planning_time.svg",
-                                              "time_split.png",    "time_split.svg"};
+                                              "time_split.png",    "time_split.svg",   "scenes"};
   return names;
 }
 

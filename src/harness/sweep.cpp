@@ -1,6 +1,7 @@
 #include "harness/sweep.h"
 
 #include <poll.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -53,14 +54,32 @@ std::string file_stem(const std::string& run_id) {
   return s;
 }
 
-scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const geometry::RobotModel& robot, int& objects) {
+// Where a run's generated scene is kept for the other runs of the sweep ("" when it is not kept).
+std::string scene_file(const ProblemGroup& g, uint64_t scene_seed, const std::string& out_dir) {
+  if (g.source != ProblemGroup::Source::Clutter || out_dir.empty()) return "";
+  return (fs::path(out_dir) / "scenes" /
+          ("clutter_" + std::to_string(g.clutter_objects) + "_s" + std::to_string(scene_seed) + ".yaml"))
+      .string();
+}
+
+scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const geometry::RobotModel& robot, int& objects,
+                            const std::string& out_dir) {
   if (g.source == ProblemGroup::Source::Clutter) {
+    objects = g.clutter_objects;
+    const std::string file = scene_file(g, scene_seed, out_dir);
+    if (!file.empty() && fs::exists(file)) return scene::load_problem_file(file);
     scene::ClutterParams params;
     params.objects = g.clutter_objects;
     params.seed = scene_seed;
-    objects = g.clutter_objects;
     // The benchmark's witnessed scenes (the ones `htamp generate clutter --witness` writes).
-    return tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
+    const scene::Problem p = tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
+    if (file.empty()) return p;
+    // Every run plans on the scene as read back from its file, the first one too: same input, same plan.
+    fs::create_directories(fs::path(file).parent_path());
+    const std::string tmp = file + ".tmp" + std::to_string(::getpid());
+    std::ofstream(tmp) << scene::write_problem_yaml(p);
+    fs::rename(tmp, file);
+    return scene::load_problem_file(file);
   }
   scene::Problem p = g.source == ProblemGroup::Source::PickPlace ? sim::make_pick_place_scene(scene_seed).problem
                                                                  : scene::load_problem_file(g.file);
@@ -132,11 +151,13 @@ RunRecord blank_record(const Experiment& e, const RunSpec& spec) {
 }  // namespace
 
 RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::RobotModel& robot, const std::string& out_dir,
-                  const std::function<void(const RunRecord&)>& executing) {
+                  const std::function<void(const RunRecord&)>& executing,
+                  const std::function<void(const RunRecord&)>& scene_ready) {
   RunRecord r = blank_record(e, spec);
   try {
-    const scene::Problem problem = make_problem(*spec.group, spec.scene_seed, robot, r.objects);
+    const scene::Problem problem = make_problem(*spec.group, spec.scene_seed, robot, r.objects, out_dir);
     r.problem = problem.name;
+    if (scene_ready) scene_ready(r);
     tamp::HtampOptions o;
     o.seed = spec.planner_seed;
     o.timeout = e.timeout;
@@ -200,12 +221,18 @@ std::vector<RunSpec> select_runs(const Experiment& e, const SweepOptions& option
 
 namespace {
 
+// A run that generates its scene (a clutter scene's witnesses run in MuJoCo, minutes at N = 40) has this
+// long for it; the run's own limit starts once the scene is made. Generation is bounded by its variants:
+// this only ends a hang.
+constexpr double kSceneLimit = 3600;
+
 // One run's process as the sweep sees it.
 struct Running {
   RunSpec spec;
   std::unique_ptr<ChildProcess> child;
   RunRecord latest;               // the record as far as the run got
-  bool executing = false, done = false;
+  std::string scene;              // the scene file it makes when none is there yet ("": none)
+  bool planning = false, executing = false, done = false;
   double next_heartbeat = 0;
 };
 
@@ -301,8 +328,21 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
   auto stopping = [&] { return options.stop && *options.stop; };
   while (!stopping() && (next < todo.size() || !running.empty())) {
     while (running.size() < static_cast<size_t>(options.jobs) && next < todo.size()) {
+      // A run whose scene another run is generating now waits for that file (generated once, not twice).
+      size_t pick = next;
+      for (; pick < todo.size(); ++pick) {
+        const std::string f = scene_file(*todo[pick].group, todo[pick].scene_seed, options.out_dir);
+        bool wait = false;
+        for (const auto& r : running) wait = wait || (!f.empty() && r->scene == f && !r->planning);
+        if (!wait) break;
+      }
+      if (pick == todo.size()) break;
+      std::rotate(todo.begin() + static_cast<long>(next), todo.begin() + static_cast<long>(pick),
+                  todo.begin() + static_cast<long>(pick) + 1);
       auto run = std::make_unique<Running>();
       run->spec = todo[next++];
+      run->scene = scene_file(*run->spec.group, run->spec.scene_seed, options.out_dir);
+      if (fs::exists(run->scene)) run->scene.clear();
       run->latest = blank_record(e, run->spec);
       run->next_heartbeat = options.heartbeat_seconds;
       const RunSpec spec = run->spec;
@@ -316,10 +356,11 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
               send_to_parent(fd, j.dump());
             };
             auto executing = [&](const RunRecord& planned) { message("executing", planned); };
+            auto planning = [&](const RunRecord& made) { message("planning", made); };
             message("done", options.work ? options.work(spec, executing)
-                                         : run_one(e, spec, robot, options.out_dir, executing));
+                                         : run_one(e, spec, robot, options.out_dir, executing, planning));
           },
-          limits);
+          limits, run->scene.empty() ? 0 : kSceneLimit);
       running.push_back(std::move(run));
     }
     std::vector<pollfd> fds;
@@ -334,6 +375,8 @@ SweepResult run_experiment(const Experiment& e, const geometry::RobotModel& robo
         const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
         if (j.is_discarded() || !j.contains("stage")) continue;
         run.latest = run_from_json_line(line, run.spec.id);
+        if (j["stage"] == "planning" && !run.planning) run.child->restart_limit();  // the limit is the run's, not the scene's
+        run.planning = true;
         run.executing = j["stage"] == "executing" || run.executing;
         run.done = j["stage"] == "done";
       }

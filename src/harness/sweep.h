@@ -62,8 +62,11 @@ std::vector<RunSpec> select_runs(const Experiment& experiment, const SweepOption
 SweepResult run_experiment(const Experiment& experiment, const geometry::RobotModel& robot, const SweepOptions& options);
 
 // One run in the calling process: plan, write the plan, execute, record (what a run's process does).
-// `stage` is told when planning is over and execution starts, with the record so far.
+// `scene_ready` is told when the problem is made and planning starts, `executing` when planning is over
+// and execution starts, each with the record so far. A generated clutter scene is kept in
+// `out_dir`/scenes/ (when out_dir is set) and read from there by the sweep's other runs of it.
 RunRecord run_one(const Experiment& experiment, const RunSpec& spec, const geometry::RobotModel& robot,
-                  const std::string& out_dir, const std::function<void(const RunRecord&)>& executing);
+                  const std::string& out_dir, const std::function<void(const RunRecord&)>& executing,
+                  const std::function<void(const RunRecord&)>& scene_ready = {});
 
 }  // namespace htamp::harness

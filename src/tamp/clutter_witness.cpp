@@ -385,8 +385,10 @@ WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, 
     }
     out.rejected.push_back("variant " + std::to_string(p.variant) + ": " + why);
   }
+  std::string why;
+  for (const std::string& r : out.rejected) why += "\n  " + r;
   throw InputError("clutter: none of " + std::to_string(options.max_variants) + " scenes for N = " +
-                   std::to_string(params.objects) + ", seed " + std::to_string(params.seed) + " has a witness");
+                   std::to_string(params.objects) + ", seed " + std::to_string(params.seed) + " has a witness:" + why);
 }
 
 }  // namespace htamp::tamp

@@ -22,7 +22,10 @@
 namespace htamp::tamp {
 
 struct WitnessOptions {
-  WitnessOptions() { motion.object_shrink = 0.001; }
+  WitnessOptions() {
+    motion.object_shrink = 0.001;
+    motion.clearance = 0.0;
+  }
   uint64_t seed = 1;             // IK restarts, placements and RRT-Connect queries derive from it
   // The reasoner's queries. Objects keep their size (the collision world's 1 mm against touching
   // erratically), not the planner's 5 mm shrink: the witness's hand grazes nothing.

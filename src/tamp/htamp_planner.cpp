@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 #include "core/error.h"
 #include "tamp/geometric_checker.h"
@@ -75,12 +76,33 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   result.facts = task.num_facts();
   result.actions = task.num_actions();
 
-  // One reasoner for the whole solve: its answers and pick skeletons depend on geometry alone (not on the
-  // trial), so every trial reuses what the earlier ones computed.
-  reasoning::Reasoner reasoner(problem, robot, options.motion, trial_seed(options.seed, 0));
-  reasoner.set_arm_reach(reaches);
-  LemmaStore lemmas;
+  // A reasoner's answers and pick skeletons depend on the geometry and its seed (the IK postures it
+  // found) alone, not on the trial: trials reuse what earlier ones computed, with the lemmas learned from
+  // it. A trial whose search failed drew postures that (for all it knows) allow no plan: the next one
+  // starts from a reasoner with another seed (Alg. 3's restart resamples the geometry) and its own lemmas.
+  std::unique_ptr<reasoning::Reasoner> owned;
+  std::unique_ptr<LemmaStore> owned_lemmas;
+  int reasoner_epoch = 0;
+  auto fresh_reasoner = [&] {
+    owned = std::make_unique<reasoning::Reasoner>(problem, robot, options.motion, trial_seed(options.seed, 1000 * reasoner_epoch));
+    owned->set_arm_reach(reaches);
+    owned_lemmas = std::make_unique<LemmaStore>();
+  };
+  fresh_reasoner();
+  long lemma_count = 0, cache_hits = 0, cache_misses = 0;
+  reasoning::ReasonerStats spent;
+  auto retire_reasoner = [&] {
+    lemma_count += owned_lemmas->size();
+    cache_hits += owned->cache().hits;
+    cache_misses += owned->cache().misses;
+    spent.seconds += owned->stats().seconds;
+    spent.reachability_seconds += owned->stats().reachability_seconds;
+    spent.spatial_seconds += owned->stats().spatial_seconds;
+    spent.manipulation_seconds += owned->stats().manipulation_seconds;
+  };
   for (int trial = 0; trial < options.max_trials; ++trial) {
+    reasoning::Reasoner& reasoner = *owned;
+    LemmaStore& lemmas = *owned_lemmas;
     if (deadline.expired()) {
       result.status = HtampResult::Status::Timeout;
       break;
@@ -135,6 +157,9 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     }
     if (pr.result.status != task::SearchStatus::Solved) {
       result.message = std::string("trial ") + std::to_string(trial + 1) + ": search " + task::to_string(pr.result.status);
+      retire_reasoner();
+      ++reasoner_epoch;
+      fresh_reasoner();
       continue;
     }
 
@@ -151,13 +176,14 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.message.clear();
     break;
   }
-  result.lemmas = lemmas.size();
-  result.cache_hits = reasoner.cache().hits;
-  result.cache_misses = reasoner.cache().misses;
-  result.times.reasoning = reasoner.stats().seconds;
-  result.times.reachability = reasoner.stats().reachability_seconds;
-  result.times.spatial = reasoner.stats().spatial_seconds;
-  result.times.manipulation = reasoner.stats().manipulation_seconds;
+  retire_reasoner();
+  result.lemmas = lemma_count;
+  result.cache_hits = cache_hits;
+  result.cache_misses = cache_misses;
+  result.times.reasoning = spent.seconds;
+  result.times.reachability = spent.reachability_seconds;
+  result.times.spatial = spent.spatial_seconds;
+  result.times.manipulation = spent.manipulation_seconds;
   result.times.total = since(t0);
   result.times.task = std::max(0.0, result.times.total - result.times.grounding - result.times.reasoning - result.times.motion);
   return result;

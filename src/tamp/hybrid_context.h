@@ -31,7 +31,9 @@ struct SlotParams {
   double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free) ...
   double keep_out_corridor = 0.25;    // ... and along -x towards the robot this far
   double x_min = 0.26, x_max = 0.58;  // away slots, world x
-  double y_inner = 0.0, y_outer = 0.48;   // away slots, |y| band on the arm's own side
+  // Away slots: |y| band on the arm's own side, 5 cm inside the table's edge (an object that turns in the
+  // friction grasp must not hang over it).
+  double y_inner = 0.0, y_outer = 0.45;
   int samples = 40;                   // placement samples per attempt
   int attempts = 8;                   // placement + manipulation tries (Alg. 1's Max)
 };

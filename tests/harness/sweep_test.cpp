@@ -3,8 +3,11 @@
 // goes on with the next run.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 #include <vector>
 
@@ -12,6 +15,8 @@
 #include "harness/experiment.h"
 #include "harness/run_record.h"
 #include "harness/sweep.h"
+#include "scene/clutter.h"
+#include "scene/problem_yaml.h"
 
 namespace htamp::harness {
 namespace {
@@ -99,6 +104,32 @@ TEST(IsolatedRuns, AStopRequestEndsTheSweepWithWhatFinished) {
   EXPECT_TRUE(r.interrupted);
   EXPECT_TRUE(r.runs.empty());
   EXPECT_FALSE(r.checks_met());
+}
+
+// A clutter scene is made once per sweep and kept in the output folder: every run of it (here both planner
+// seeds, in parallel) plans on the file that is there. The file put there first is a plain generated scene
+// under another name, so a run that generated its own would show the benchmark's name instead.
+TEST(SceneFiles, RunsOfAClutterSceneReadTheSweepsSceneFile) {
+  const fs::path out = fs::temp_directory_path() / ("htamp-scene-files-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out / "scenes");
+  scene::ClutterParams params;
+  params.objects = 15;
+  params.seed = 7;
+  scene::Problem p = scene::generate_clutter(params).problem;
+  p.name = "kept-scene";
+  std::ofstream(out / "scenes" / "clutter_15_s7.yaml") << scene::write_problem_yaml(p);
+  const Experiment e = load_experiment_string(
+      "name: kept\ntimeout: 20\nexecute: false\nplanner_seeds: [1, 2]\ngroups: [{label: c, clutter: {objects: 15, seeds: [7]}}]\n",
+      "kept.yaml");
+  SweepOptions o;
+  o.out_dir = out.string();
+  o.existing = ExistingOutput::Resume;
+  o.jobs = 2;
+  const SweepResult r = run_experiment(e, robot(), o);
+  ASSERT_EQ(r.runs.size(), 2u);
+  for (const RunRecord& run : r.runs) EXPECT_EQ(run.problem, "kept-scene") << run.run_id << ": " << run.message;
+  fs::remove_all(out);
 }
 
 TEST(Shards, TheShardsPartitionTheRuns) {
