@@ -7,12 +7,12 @@
 #include "sim/pick_place.h"
 #include "sim/plan_runner.h"
 #include "sim/problem_hash.h"
-#include "yumi_model.h"
+#include "../yumi_model.h"
 
 namespace htamp::sim {
 namespace {
 
-using testing::robot_model;
+using htamp::testing::yumi;
 
 // The part's offset from the TCP along the closing direction (TCP x), at the end of chosen plan steps.
 struct OffsetProbe : ExecutionObserver {
@@ -33,7 +33,7 @@ TEST(Gripper, ClosingCentresAnOffCentreBox) {
   PickPlaceScene s = make_pick_place_scene(1);
   PickPlaceOptions o;
   o.seed = 1;
-  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot_model(), o);
+  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
   ASSERT_TRUE(script.ok) << script.message;
 
   // Move the box 3 mm along the closing direction of the grasp the script chose: the open jaws still clear
@@ -102,7 +102,7 @@ HeightProbe run_with_release_search(double search) {
   PickPlaceOptions o;
   o.seed = 1;
   o.place_clearance = 0.008;  // planned to let go 8 mm above the table
-  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot_model(), o);
+  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
   EXPECT_TRUE(script.ok) << script.message;
   RunOptions ro;
   ro.execution.release_search = search;

@@ -9,20 +9,20 @@
 #include "sim/plan_runner.h"
 #include "sim/problem_hash.h"
 #include "sim/rrt_free_motion.h"
-#include "yumi_model.h"
+#include "../yumi_model.h"
 
 namespace htamp::sim {
 namespace {
 
-using testing::robot_model;
+using htamp::testing::yumi;
 
 // The script as the CLI runs it: free motions by RRT-Connect.
 PickPlaceScript script_for(const PickPlaceScene& s, uint64_t seed) {
   PickPlaceOptions o;
   o.seed = seed;
-  RrtFreeMotion motion(s.problem, robot_model(), seed);
+  RrtFreeMotion motion(s.problem, yumi(), seed);
   o.motion_planner = &motion;
-  PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot_model(), o);
+  PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
   EXPECT_TRUE(script.ok) << script.message;
   return script;
 }
@@ -101,7 +101,7 @@ TEST(PickPlace, SweepingABystanderOffTheTableIsCollateralDamage) {
   b.pose.translation().y() = -0.47;
   s.problem.find_movable("a")->pose.translation().head<2>() = Eigen::Vector2d(0.45, 0.1);  // out of the way
   const double top = s.problem.table.top_z;
-  const geometry::IkSolver ik(robot_model(), geometry::Arm::Right);
+  const geometry::IkSolver ik(yumi(), geometry::Arm::Right);
   std::vector<std::vector<double>> rows;
   std::optional<geometry::ArmConfig> prev;
   for (int i = 0; i <= 20; ++i) {

@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "yumi_model.h"
+#include "../yumi_model.h"
 #include "sim/plan_json.h"
 #include "sim/plan_runner.h"
 #include "tamp/clutter_witness.h"
@@ -14,7 +14,7 @@
 namespace htamp::tamp {
 namespace {
 
-using testing::yumi;
+using htamp::testing::yumi;
 
 void expect_witnesses_hold(int n, uint64_t first_seed, uint64_t last_seed) {
   int held = 0, scenes = 0, resampled = 0, removals = 0, one_arm = 0, both = 0;

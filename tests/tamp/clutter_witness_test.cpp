@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "yumi_model.h"
+#include "../yumi_model.h"
 #include "scene/problem_yaml.h"
 #include "sim/plan_json.h"
 #include "sim/plan_runner.h"
@@ -15,7 +15,7 @@
 namespace htamp::tamp {
 namespace {
 
-using testing::yumi;
+using htamp::testing::yumi;
 
 WitnessedClutter witnessed(int n, uint64_t seed) {
   scene::ClutterParams p;

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "yumi_model.h"
+#include "../yumi_model.h"
 #include "scene/clutter.h"
 #include "sim/pick_place.h"
 #include "sim/plan_json.h"
@@ -20,7 +20,7 @@
 namespace htamp::tamp {
 namespace {
 
-using testing::yumi;
+using htamp::testing::yumi;
 
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "yumi_model.h"
+#include "../yumi_model.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "sim/plan_runner.h"
@@ -20,7 +20,7 @@
 namespace htamp::tamp {
 namespace {
 
-using testing::yumi;
+using htamp::testing::yumi;
 
 scene::Problem load(const std::string& relative) {
   return scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/" + relative);

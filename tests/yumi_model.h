@@ -1,12 +1,12 @@
-// The YuMi model the tamp tests plan with: loaded once per test binary from the project's URDF, with
-// OMPL's console output silenced.
+// The YuMi model the tests plan and script with: loaded once per test binary from the project's URDF,
+// with OMPL's console output silenced.
 #pragma once
 
 #include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
 #include "motion/ompl_logging.h"
 
-namespace htamp::tamp::testing {
+namespace htamp::testing {
 
 inline const geometry::RobotModel& yumi() {
   motion::quiet_ompl_logging();
@@ -14,4 +14,4 @@ inline const geometry::RobotModel& yumi() {
   return model;
 }
 
-}  // namespace htamp::tamp::testing
+}  // namespace htamp::testing
