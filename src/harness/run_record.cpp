@@ -46,6 +46,8 @@ const std::vector<RunField>& run_fields() {
       {"t_wall", &R::t_wall, false},
       {"peak_rss_mb", &R::peak_rss_mb, false},
       {"first_failing_step", &R::first_failing_step, false},
+      {"motion_calls", &R::motion_calls, false},
+      {"learned_facts", &R::learned_facts, false},
   };
   return fields;
 }

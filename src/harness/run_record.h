@@ -36,6 +36,8 @@ struct RunRecord {
   double t_wall = 0;             // wall seconds of the whole run (its process), s
   double peak_rss_mb = 0;        // the run's peak resident memory, MB (0 when not measured)
   std::string first_failing_step;  // "k: label" of the first plan step after which something went wrong
+  long motion_calls = 0;         // motion-planner (RRT-Connect) queries, cached answers not counted
+  long learned_facts = 0;        // facts the geometric heuristic learned (isCrit + UnReach + Infeas)
 
   std::string verdict_json;      // the physics verdict in full (runs.jsonl only; "" when not executed)
 };

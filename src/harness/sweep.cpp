@@ -166,6 +166,8 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     r.planner = tamp::status_name(result.status);
     r.trials = result.trials;
     r.evaluated = result.evaluated;
+    r.motion_calls = result.motion_queries;
+    r.learned_facts = result.learned_facts;
     r.t_total = result.times.total;
     r.t_grounding = result.times.grounding;
     r.t_task = result.times.task;
