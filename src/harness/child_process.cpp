@@ -48,7 +48,7 @@ ChildProcess::ChildProcess(const std::function<void(int fd)>& work, const Proces
     if (::getppid() != parent) _exit(kChildFailed);
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
-    if (limits.memory_mb > 0) {
+    if (limits.memory_mb > 0 && !kUnderAddressSanitizer) {
       rlimit r{};
       r.rlim_cur = r.rlim_max = static_cast<rlim_t>(limits.memory_mb) * 1024 * 1024;
       ::setrlimit(RLIMIT_AS, &r);

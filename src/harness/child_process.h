@@ -13,9 +13,17 @@
 
 namespace htamp::harness {
 
+// AddressSanitizer reserves terabytes of address space for its shadow memory: under it an address-space
+// limit (RLIMIT_AS) leaves the child unable to start, so memory limits are not applied in such builds.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kUnderAddressSanitizer = true;
+#else
+inline constexpr bool kUnderAddressSanitizer = false;
+#endif
+
 struct ProcessLimits {
   double wall_seconds = 0;  // the parent kills the child after this long (0: no limit)
-  long memory_mb = 0;       // RLIMIT_AS of the child (0: none)
+  long memory_mb = 0;       // RLIMIT_AS of the child (0: none; not applied under AddressSanitizer)
 };
 
 // Exit code of a child whose work ran out of memory (std::bad_alloc).

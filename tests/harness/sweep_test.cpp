@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geometry/model_paths.h"
+#include "harness/child_process.h"
 #include "harness/experiment.h"
 #include "harness/run_record.h"
 #include "harness/sweep.h"
@@ -78,12 +79,16 @@ TEST(IsolatedRuns, ACrashIsThatRunsOutcomeAndTheSweepGoesOn) {
   const SweepResult r = sweep(three_runs({}), misbehaving([] { std::raise(SIGSEGV); }), 2);
   ASSERT_EQ(r.runs.size(), 3u);
   EXPECT_EQ(r.runs[0].physics, "crash");
-  EXPECT_NE(r.runs[0].message.find("SIGSEGV"), std::string::npos) << r.runs[0].message;
+  // AddressSanitizer catches the signal, reports it and exits with 1: still a crash, without the signal.
+  EXPECT_NE(r.runs[0].message.find(kUnderAddressSanitizer ? "exited with code 1" : "SIGSEGV"), std::string::npos)
+      << r.runs[0].message;
   EXPECT_EQ(r.runs[1].physics, "success");
   EXPECT_EQ(r.runs[2].physics, "success");
 }
 
 TEST(IsolatedRuns, ExhaustedMemoryIsRecordedAsOutOfMemory) {
+  // Without the address-space limit the hog would take the machine's memory.
+  if (kUnderAddressSanitizer) GTEST_SKIP() << "no memory limit under AddressSanitizer (child_process.h)";
   const SweepResult r = sweep(three_runs({"memory_limit=256"}), misbehaving([] {
                                 std::vector<std::vector<char>> hog;
                                 for (;;) hog.emplace_back(64 << 20, 1);
