@@ -82,13 +82,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   // starts from a reasoner with another seed (Alg. 3's restart resamples the geometry) and its own lemmas.
   std::unique_ptr<reasoning::Reasoner> owned;
   std::unique_ptr<LemmaStore> owned_lemmas;
-  int reasoner_epoch = 0;
-  auto fresh_reasoner = [&] {
-    owned = std::make_unique<reasoning::Reasoner>(problem, robot, options.motion, trial_seed(options.seed, 1000 * reasoner_epoch));
-    owned->set_arm_reach(reaches);
-    owned_lemmas = std::make_unique<LemmaStore>();
-  };
-  fresh_reasoner();
+  int failed_searches = 0;  // each gives the next reasoner its seed
   long lemma_count = 0, cache_hits = 0, cache_misses = 0;
   reasoning::ReasonerStats spent;
   auto retire_reasoner = [&] {
@@ -99,8 +93,16 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     spent.reachability_seconds += owned->stats().reachability_seconds;
     spent.spatial_seconds += owned->stats().spatial_seconds;
     spent.manipulation_seconds += owned->stats().manipulation_seconds;
+    owned.reset();
+    owned_lemmas.reset();
   };
   for (int trial = 0; trial < options.max_trials; ++trial) {
+    if (!owned) {  // the first trial, or the last one's search failed
+      owned = std::make_unique<reasoning::Reasoner>(problem, robot, options.motion,
+                                                    trial_seed(options.seed, 1000 * failed_searches));
+      owned->set_arm_reach(reaches);
+      owned_lemmas = std::make_unique<LemmaStore>();
+    }
     reasoning::Reasoner& reasoner = *owned;
     LemmaStore& lemmas = *owned_lemmas;
     if (deadline.expired()) {
@@ -158,8 +160,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     if (pr.result.status != task::SearchStatus::Solved) {
       result.message = std::string("trial ") + std::to_string(trial + 1) + ": search " + task::to_string(pr.result.status);
       retire_reasoner();
-      ++reasoner_epoch;
-      fresh_reasoner();
+      ++failed_searches;
       continue;
     }
 
@@ -176,7 +177,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.message.clear();
     break;
   }
-  retire_reasoner();
+  if (owned) retire_reasoner();
   result.lemmas = lemma_count;
   result.cache_hits = cache_hits;
   result.cache_misses = cache_misses;
