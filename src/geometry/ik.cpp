@@ -53,6 +53,9 @@ bool IkSolver::descend(ArmConfig& q, const IkRequest& r) const {
   double cost = e.squaredNorm();
   double lambda = 1e-2;  // Levenberg-Marquardt damping (squared): grows on rejected steps, shrinks on accepted
   int stalled = 0;
+  constexpr int kProgressWindow = 10;
+  constexpr double kProgressFactor = 0.1;
+  double window_start = cost;
   for (int it = 0; it < r.max_iterations; ++it) {
     if (e.head<3>().norm() < ptol && e.tail<3>().norm() < otol) return true;
     const Eigen::Matrix<double, 6, 6> a = jac * jac.transpose() + lambda * Eigen::Matrix<double, 6, 6>::Identity();
@@ -77,6 +80,13 @@ bool IkSolver::descend(ArmConfig& q, const IkRequest& r) const {
     }
     // Stuck in a local minimum (usually against a joint limit): a fresh restart is cheaper.
     if (stalled > 8 || lambda > 1e4) return false;
+    // Near a solution the squared error falls by orders of magnitude in a few steps; a descent that has
+    // not cut it tenfold in ten is crawling along a limit or into a local minimum. Without this test such
+    // descents took two thirds of all IK iterations in clutter reasoning and rarely arrived.
+    if (it % kProgressWindow == kProgressWindow - 1) {
+      if (cost > kProgressFactor * window_start) return false;
+      window_start = cost;
+    }
   }
   return e.head<3>().norm() < ptol && e.tail<3>().norm() < otol;
 }
