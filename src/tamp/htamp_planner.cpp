@@ -98,7 +98,10 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   };
   for (int trial = 0; trial < options.max_trials; ++trial) {
     if (!owned) {  // the first trial, or the last one's search failed
-      owned = std::make_unique<reasoning::Reasoner>(problem, robot, options.motion,
+      reasoning::MotionParams params = options.motion;
+      if (failed_searches >= options.fallback_after)
+        params.clearance = std::min(params.clearance, options.fallback_clearance);
+      owned = std::make_unique<reasoning::Reasoner>(problem, robot, params,
                                                     trial_seed(options.seed, 1000 * failed_searches));
       owned->set_arm_reach(reaches);
       owned_lemmas = std::make_unique<LemmaStore>();

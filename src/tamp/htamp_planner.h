@@ -29,6 +29,11 @@ struct HtampOptions {
   int max_updates_per_object = 4;
   int away_slots = 2;           // places per object to put it out of the way
   long max_plateau_evaluations = 400;  // a trial's hill-climbing gives up on larger plateaus
+  // After this many failed searches the next reasoners keep the hand only fallback_clearance (m) from
+  // neighbours instead of motion.clearance: the preferred clearance can close the only gap a grasp has
+  // (the scene's witness needs none), and a plan that grazes beats no plan.
+  int fallback_after = 2;
+  double fallback_clearance = 0.0;
   std::string domain_file;      // default: domains/tabletop/htamp-domain.pddl
   reasoning::MotionParams motion;
   SlotParams slots;
