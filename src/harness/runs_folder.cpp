@@ -47,7 +47,8 @@ std::vector<std::string> lines_of(const std::string& path) {
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
+  // Per process: runs of a parallel sweep may write the same file (a scene both its seeds need).
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw InputError(SourceLocation{path, 0, 0}, "cannot write");

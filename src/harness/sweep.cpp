@@ -17,6 +17,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/file.h"
 #include "harness/child_process.h"
 #include "harness/first_failing_step.h"
 #include "harness/manifest.h"
@@ -68,17 +69,26 @@ scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const ge
     objects = g.clutter_objects;
     const std::string file = scene_file(g, scene_seed, out_dir);
     if (!file.empty() && fs::exists(file)) return scene::load_problem_file(file);
+    // A seed without a witnessed scene is refused once: the other runs of the scene read why.
+    const std::string refused = file.empty() ? "" : file + ".refused";
+    if (!refused.empty() && fs::exists(refused)) throw InputError(read_text_file(refused));
     scene::ClutterParams params;
     params.objects = g.clutter_objects;
     params.seed = scene_seed;
     // The benchmark's witnessed scenes (the ones `htamp generate clutter --witness` writes).
-    const scene::Problem p = tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
+    scene::Problem p;
+    try {
+      p = tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
+    } catch (const InputError& e) {
+      if (refused.empty()) throw;
+      fs::create_directories(fs::path(refused).parent_path());
+      write_file_atomically(refused, e.what());
+      throw;
+    }
     if (file.empty()) return p;
     // Every run plans on the scene as read back from its file, the first one too: same input, same plan.
     fs::create_directories(fs::path(file).parent_path());
-    const std::string tmp = file + ".tmp" + std::to_string(::getpid());
-    std::ofstream(tmp) << scene::write_problem_yaml(p);
-    fs::rename(tmp, file);
+    write_file_atomically(file, scene::write_problem_yaml(p));
     return scene::load_problem_file(file);
   }
   scene::Problem p = g.source == ProblemGroup::Source::PickPlace ? sim::make_pick_place_scene(scene_seed).problem

@@ -137,6 +137,28 @@ TEST(SceneFiles, RunsOfAClutterSceneReadTheSweepsSceneFile) {
   fs::remove_all(out);
 }
 
+TEST(SceneFiles, ASeedRefusedOnceIsRefusedForEachOfItsRunsWithTheReason) {
+  const fs::path out = fs::temp_directory_path() / ("htamp-scene-refused-" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out / "scenes");
+  // What the generator leaves when no variant of the seed has a witness (generating takes minutes).
+  std::ofstream(out / "scenes" / "clutter_15_s7.yaml.refused") << "clutter: none of 24 scenes for N = 15, seed 7 has a witness";
+  const Experiment e = load_experiment_string(
+      "name: refused\ntimeout: 20\nexecute: false\nplanner_seeds: [1, 2]\ngroups: [{label: c, clutter: {objects: 15, seeds: [7]}}]\n",
+      "refused.yaml");
+  SweepOptions o;
+  o.out_dir = out.string();
+  o.existing = ExistingOutput::Resume;
+  const SweepResult r = run_experiment(e, robot(), o);
+  ASSERT_EQ(r.runs.size(), 2u);
+  for (const RunRecord& run : r.runs) {
+    EXPECT_EQ(run.planner, "error") << run.run_id;
+    EXPECT_NE(run.message.find("seed 7 has a witness"), std::string::npos) << run.run_id << ": " << run.message;
+  }
+  EXPECT_FALSE(fs::exists(out / "scenes" / "clutter_15_s7.yaml"));
+  fs::remove_all(out);
+}
+
 TEST(Shards, TheShardsPartitionTheRuns) {
   const Experiment e = load_experiment_string(
       "name: s\nplanner_seeds: [1, 2]\ngroups: [{label: a, pick_place: {seeds: [1, 2, 1]}}, {label: b, clutter: {objects: 15, seeds: [4]}}]\n",
