@@ -48,7 +48,7 @@ const char* status_name(PlannerOutcome::Status s);  // "solved" / "no-plan" / "t
 struct PlannerSettings {
   uint64_t seed = 1;
   double timeout = 60;       // s (HTAMP's limit; a safety valve for the budget-driven baselines); 0: none
-  int trials = 5;            // HTAMP's restarts
+  int trials = 20;           // HTAMP's restarts (tamp::HtampOptions::max_trials)
   long propagations = 6000;  // Ap2's budget
   double clearance = reasoning::MotionParams{}.clearance;  // m, HTAMP: the hand's clearance on straight motions
 };

@@ -51,7 +51,7 @@ struct Experiment {
   long memory_limit_mb = 4096;         // address space per run process, MB
   Media media = Media::None;           // which runs get a contact sheet in media/
   bool media_video = false;            // ... and an MP4
-  int trials = 5;                      // HTAMP restarts per run
+  int trials = 20;                     // HTAMP restarts per run (tamp::HtampOptions::max_trials)
   std::vector<uint64_t> planner_seeds{1};
   bool execute = true;
   double settle = 1.0;                 // simulated s after the plan's last step, before the verdict

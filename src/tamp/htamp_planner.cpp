@@ -99,7 +99,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   for (int trial = 0; trial < options.max_trials; ++trial) {
     if (!owned) {  // the first trial, or the last one's search failed
       reasoning::MotionParams params = options.motion;
-      if (failed_searches >= options.fallback_after)
+      if (2 * failed_searches >= options.max_trials)
         params.clearance = std::min(params.clearance, options.fallback_clearance);
       owned = std::make_unique<reasoning::Reasoner>(problem, robot, params,
                                                     trial_seed(options.seed, 1000 * failed_searches));
@@ -146,8 +146,8 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.rejected_transitions += pr.result.statistics.rejected_transitions;
     result.heuristic_rejections += checker.stats().rejections;
     if (std::getenv("HTAMP_DEBUG"))
-      std::fprintf(stderr, "trial %d: reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
-                   trial + 1, reasoner.stats().pick_queries, reasoner.stats().pick_skeletons,
+      std::fprintf(stderr, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
+                   trial + 1, task::to_string(pr.result.status), pr.result.statistics.evaluated, reasoner.stats().pick_queries, reasoner.stats().pick_skeletons,
                    reasoner.stats().place_queries, reasoner.stats().placements, reasoner.stats().seconds,
                    reasoner.stats().reachability_seconds, reasoner.stats().spatial_seconds,
                    reasoner.stats().manipulation_seconds);
