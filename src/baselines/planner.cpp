@@ -29,6 +29,7 @@ class HtampAdapter : public Planner {
     o.timeout = settings_.timeout;
     o.max_trials = settings_.trials;
     o.motion.clearance = settings_.clearance;
+    o.log = settings_.log;
     const tamp::HtampResult r = tamp::solve_htamp(problem, robot, o);
     PlannerOutcome out;
     out.status = r.status == tamp::HtampResult::Status::Solved    ? PlannerOutcome::Status::Solved

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +52,7 @@ struct PlannerSettings {
   int trials = 20;           // HTAMP's restarts (tamp::HtampOptions::max_trials)
   long propagations = 6000;  // Ap2's budget
   double clearance = reasoning::MotionParams{}.clearance;  // m, HTAMP: the hand's clearance on straight motions
+  std::FILE* log = nullptr;  // HTAMP: where its trials narrate (tamp::HtampOptions::log); null: silent
 };
 
 class Planner {

@@ -85,6 +85,7 @@ struct PhysicsFlags {
     o.execution.weld_grasps = weld;
     o.execution.settle_time = settle;
     o.scene.timestep = timestep;
+    if (std::getenv("HTAMP_SIM_TRACE")) o.trace = stderr;
     return o;
   }
 };

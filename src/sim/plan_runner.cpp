@@ -10,14 +10,14 @@
 namespace htamp::sim {
 namespace {
 
-// HTAMP_SIM_TRACE=1: prints on stderr the moment each object first moves (> 5 mm) or tilts (> 5 deg) from
+// RunOptions::trace: prints the moment each object first moves (> 5 mm) or tilts (> 5 deg) from
 // where it stood when the current step began, with the step and what it touches then; forwards every call
 // to the caller's observer.
 class DisturbanceTrace : public ExecutionObserver {
  public:
   DisturbanceTrace(const scene::Problem& problem, const SceneIndex& index, const ResolvedRobot& robot,
-                   ExecutionObserver* inner)
-      : problem_(problem), index_(index), robot_(robot), inner_(inner) {}
+                   ExecutionObserver* inner, std::FILE* out)
+      : problem_(problem), index_(index), robot_(robot), inner_(inner), out_(out) {}
   void on_start(const mjModel* m, mjData* d) override {
     ref_ = object_poses(d, index_);
     start_ = ref_;
@@ -32,7 +32,7 @@ class DisturbanceTrace : public ExecutionObserver {
       const double tilt = ref_[i].orientation.angularDistance(now[i].orientation) * 180.0 / M_PI;
       if (moved < 0.005 && tilt < 5.0) continue;
       reported_[i] = 1;
-      std::fprintf(stderr, "trace t=%.3f step %d: %s moved %.1f mm, tilted %.0f deg; touches:", d->time, step,
+      std::fprintf(out_, "trace t=%.3f step %d: %s moved %.1f mm, tilted %.0f deg; touches:", d->time, step,
                    problem_.movable[i].name.c_str(), 1000 * moved, tilt);
       for (int c = 0; c < d->ncon; ++c) {
         const mjContact& k = d->contact[c];
@@ -40,9 +40,9 @@ class DisturbanceTrace : public ExecutionObserver {
         const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
         if (other < 0 || k.dist > 1e-3) continue;
         const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
-        std::fprintf(stderr, " %s", name ? name : "?");
+        std::fprintf(out_, " %s", name ? name : "?");
       }
-      std::fprintf(stderr, "\n");
+      std::fprintf(out_, "\n");
     }
     for (int a = 0; a < 2; ++a)
       for (std::size_t j = 0; j < robot_.arm[a].joint.size(); ++j)
@@ -56,10 +56,10 @@ class DisturbanceTrace : public ExecutionObserver {
       const double tilt = std::acos(std::min(1.0, z.z())) * 180.0 / M_PI;
       const Eigen::Vector3d dp = now[i].position - start_[i].position;
       if (reported_[i] || tilt > 3 || dp.norm() > 0.005)
-        std::fprintf(stderr, "trace   end of step %d %s: %s moved %+.3f %+.3f %+.3f tilt %.0f\n", step,
+        std::fprintf(out_, "trace   end of step %d %s: %s moved %+.3f %+.3f %+.3f tilt %.0f\n", step,
                      label.c_str(), problem_.movable[i].name.c_str(), dp.x(), dp.y(), dp.z(), tilt);
     }
-    std::fprintf(stderr, "trace step %d %s: max joint tracking error %.4f rad\n", step, label.c_str(), track_err_);
+    std::fprintf(out_, "trace step %d %s: max joint tracking error %.4f rad\n", step, label.c_str(), track_err_);
     track_err_ = 0;
     ref_ = now;
     reported_.assign(ref_.size(), 0);
@@ -71,6 +71,7 @@ class DisturbanceTrace : public ExecutionObserver {
   const SceneIndex& index_;
   const ResolvedRobot& robot_;
   ExecutionObserver* inner_;
+  std::FILE* out_;
   std::vector<ObjectPose> ref_, start_;
   std::vector<char> reported_;
   double track_err_ = 0;
@@ -105,8 +106,8 @@ Verdict PlanRunner::run(const HybridPlan& plan, const std::string& plan_source, 
   Executor executor(scene_.model.get(), data_.get(), binding_);
   ExecutionOptions exec = options_.execution;
   exec.observer = observer;
-  DisturbanceTrace trace(problem_, scene_.index, robot_, observer);
-  if (std::getenv("HTAMP_SIM_TRACE")) exec.observer = &trace;
+  DisturbanceTrace trace(problem_, scene_.index, robot_, observer, options_.trace);
+  if (options_.trace) exec.observer = &trace;
   execution_ = executor.run(plan, exec);
   Verdict v = judge(problem_, scene_.model.get(), data_.get(), scene_.index, robot_, start, execution_.manipulated,
                     options_.thresholds);

@@ -1,6 +1,7 @@
 // A plan run end to end: build the problem's scene, check the plan belongs to it, execute, settle, judge.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 #include "scene/problem.h"
@@ -15,6 +16,10 @@ struct RunOptions {
   SceneBuildOptions scene;
   ExecutionOptions execution;     // its observer is set by run()
   VerdictThresholds thresholds;
+  // Where to trace the run: when each object first moves (> 5 mm) or tilts (> 5 deg) in a step, what it
+  // touches then, each step's displacements and joint tracking error (the CLI hands in stderr under
+  // HTAMP_SIM_TRACE); null: no trace.
+  std::FILE* trace = nullptr;
 };
 
 // Throws htamp::InputError at `plan_source` when the plan names another problem (or a different version of

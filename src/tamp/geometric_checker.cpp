@@ -40,8 +40,8 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     if (!p.ok) continue;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
-    if (std::getenv("HTAMP_DEBUG"))
-      std::fprintf(stderr, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu\n",
+    if (ctx.log)
+      std::fprintf(ctx.log, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu\n",
                    ctx.problem.movable[object].name.c_str(), slot, attempt, p.pose.translation().x(),
                    p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size());
     if (t.ok) {
@@ -93,8 +93,8 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
   auto reject = [&](std::vector<std::optional<task::FactId>> facts, long& counter) {
     for (const auto& f : facts)
       if (f && !s.test(*f)) out.facts_to_add.push_back(*f);
-    if (std::getenv("HTAMP_DEBUG"))
-      for (task::FactId f : out.facts_to_add) std::fprintf(stderr, "  learn %s\n", g.task().fact_name(f).c_str());
+    if (ctx_.log)
+      for (task::FactId f : out.facts_to_add) std::fprintf(ctx_.log, "  learn %s\n", g.task().fact_name(f).c_str());
     if (out.facts_to_add.empty()) return false;
     stats_.facts += static_cast<long>(out.facts_to_add.size());
     if (ctx_.lemmas && keep_ && &counter == &stats_.iscrit)

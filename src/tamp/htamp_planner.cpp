@@ -115,7 +115,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.trials = trial + 1;
     const uint64_t seed = trial_seed(options.seed, trial);
     SlotTable slots(geometry, problem, options.slots, trial == 0 ? 0 : seed);
-    HtampContext ctx{problem, geometry, reasoner, slots, {}, {}, &lemmas};
+    HtampContext ctx{problem, geometry, reasoner, slots, {}, {}, &lemmas, options.log};
     GeometricChecker checker(ctx);
     task::FfHeuristic ff(task);
     const int max_updates =
@@ -145,8 +145,8 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     result.expanded += pr.result.statistics.expanded;
     result.rejected_transitions += pr.result.statistics.rejected_transitions;
     result.heuristic_rejections += checker.stats().rejections;
-    if (std::getenv("HTAMP_DEBUG"))
-      std::fprintf(stderr, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
+    if (options.log)
+      std::fprintf(options.log, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
                    trial + 1, task::to_string(pr.result.status), pr.result.statistics.evaluated, reasoner.stats().pick_queries, reasoner.stats().pick_skeletons,
                    reasoner.stats().place_queries, reasoner.stats().placements, reasoner.stats().seconds,
                    reasoner.stats().reachability_seconds, reasoner.stats().spatial_seconds,

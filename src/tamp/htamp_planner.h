@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@ struct HtampOptions {
   reasoning::MotionParams motion;
   SlotParams slots;
   MotionSettings rrt;           // its seed is set per trial
+  std::FILE* log = nullptr;     // each trial's narration (HtampContext::log); null: silent
 };
 
 struct HtampTimes {

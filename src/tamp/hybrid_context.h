@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <vector>
@@ -75,6 +76,9 @@ struct HtampContext {
   // The grasp the heuristic found good for carrying an object from a slot by an arm: [object][slot][arm].
   std::map<std::array<int, 3>, int> transfer_grasp;
   LemmaStore* lemmas = nullptr;  // isCrit facts kept across states and trials (none if null)
+  // Where the trial narrates what it learns, validates and samples (the CLI hands in stderr under
+  // HTAMP_DEBUG); null: silent.
+  std::FILE* log = nullptr;
 
   // The world of a state: its realized one if on the committed path, else from the slots (arms at home).
   WorldView world_of(const task::State& s, const DecodedState& d) const;

@@ -122,8 +122,8 @@ std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free_uncached(co
   stats_.rrt_iterations += p.stats.iterations;
   if (p.ok()) return p.path;
   ++stats_.rrt_failures;
-  if (std::getenv("HTAMP_DEBUG"))
-    std::fprintf(stderr, "  rrt %s: %s\n", motion::motion_status_name(p.status), p.message.c_str());
+  if (ctx_.log)
+    std::fprintf(ctx_.log, "  rrt %s: %s\n", motion::motion_status_name(p.status), p.message.c_str());
   robot_blocked = p.robot_hits > 0 || p.endpoint_report.robot;
   // An endpoint in collision names exactly what it touches; a search that ran out of time only hints at
   // what was in the way: its most hit movable object, if any.
@@ -284,8 +284,8 @@ LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, con
           to = ctx_.slots.pose(a.object, a.to_slot);
         }
         const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
-        if (std::getenv("HTAMP_DEBUG"))
-          std::fprintf(stderr, "  place attempt %d grasp %d: kinematic %d hard %d movable %zu\n", attempt, grasp,
+        if (ctx_.log)
+          std::fprintf(ctx_.log, "  place attempt %d grasp %d: kinematic %d hard %d movable %zu\n", attempt, grasp,
                        pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
         if (!pl.free()) {
           if (attempt == 0) blockers.insert(pl.contacts.movable.begin(), pl.contacts.movable.end());
@@ -357,13 +357,13 @@ task::TransitionCheck LazyMotionValidator::check(const task::State& from, task::
   }
   const Realized r = it->second;
   Outcome o = realize(r, ctx_.geometry.action(action), ctx_.geometry.task().action_name(action));
-  if (std::getenv("HTAMP_DEBUG")) std::fprintf(stderr, "validate %s: %s\n", ctx_.geometry.task().action_name(action).c_str(), o.ok ? "ok" : "refused");
+  if (ctx_.log) std::fprintf(ctx_.log, "validate %s: %s\n", ctx_.geometry.task().action_name(action).c_str(), o.ok ? "ok" : "refused");
   if (!o.ok) {
     out.accepted = false;
     for (const auto& f : o.facts)
       if (f && !from.test(*f)) out.facts_to_add.push_back(*f);
-    if (std::getenv("HTAMP_DEBUG"))
-      for (task::FactId f : out.facts_to_add) std::fprintf(stderr, "  motion learns %s\n", ctx_.geometry.task().fact_name(f).c_str());
+    if (ctx_.log)
+      for (task::FactId f : out.facts_to_add) std::fprintf(ctx_.log, "  motion learns %s\n", ctx_.geometry.task().fact_name(f).c_str());
     ++stats_.refused;
     return out;
   }
