@@ -162,10 +162,12 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     std::printf("%s\n", r.details.c_str());
     std::printf("time: total %.3f s = task %.3f + geometric reasoning %.3f + motion planning %.3f\n", r.times.total, r.times.task,
                 r.times.reasoning, r.times.motion);
-    std::printf("counters: motion-planner calls %ld, objects moved %d, re-plans %d, heuristic evaluations %ld, "
-                "learned facts %ld\n",
-                r.counters.motion_planner_calls, r.counters.objects_moved, r.counters.replans,
-                r.counters.heuristic_evaluations, r.counters.learned_facts);
+    // -1: the planner has no such counter (Ap2 has no motion planner, heuristic or learned facts).
+    auto count = [](long n) { return n < 0 ? std::string("n/a") : std::to_string(n); };
+    std::printf("counters: motion-planner calls %s, objects moved %d, re-plans %d, heuristic evaluations %s, "
+                "learned facts %s\n",
+                count(r.counters.motion_planner_calls).c_str(), r.counters.objects_moved, r.counters.replans,
+                count(r.counters.heuristic_evaluations).c_str(), count(r.counters.learned_facts).c_str());
     if (r.status != baselines::PlannerOutcome::Status::Solved) {
       ctx.exit_code = r.status == baselines::PlannerOutcome::Status::Timeout ? kTimeout : kNegative;
       return;

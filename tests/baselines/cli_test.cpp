@@ -36,6 +36,8 @@ TEST(SolvePlannerCli, Ap2PrintsTheCommonTimeSplitAndCounters) {
   EXPECT_NE(r.output.find("geometric reasoning"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("counters: motion-planner calls 1, objects moved 0, re-plans 0"), std::string::npos)
       << r.output;
+  // Counters Ap2 does not have read as such, not as -1.
+  EXPECT_NE(r.output.find("heuristic evaluations n/a, learned facts n/a"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ap2: 4"), std::string::npos) << r.output;  // 40 .. 43 propagations
 }
 
