@@ -20,10 +20,12 @@ int objects_named(const sim::HybridPlan& plan) {
 
 class HtampAdapter : public Planner {
  public:
-  explicit HtampAdapter(const PlannerSettings& s) : settings_(s) {}
+  // The robot model is read once per planner, not once per problem solved.
+  explicit HtampAdapter(const PlannerSettings& s)
+      : settings_(s), robot_(geometry::RobotModel::from_urdf_file(geometry::default_urdf_path())) {}
   const char* name() const override { return "htamp"; }
   PlannerOutcome solve(const scene::Problem& problem) override {
-    const auto robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+    const geometry::RobotModel& robot = robot_;
     tamp::HtampOptions o;
     o.seed = settings_.seed;
     o.timeout = settings_.timeout;
@@ -56,6 +58,7 @@ class HtampAdapter : public Planner {
 
  private:
   PlannerSettings settings_;
+  geometry::RobotModel robot_;
 };
 
 class Ap2Adapter : public Planner {
