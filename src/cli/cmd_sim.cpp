@@ -85,7 +85,7 @@ struct PhysicsFlags {
     o.execution.weld_grasps = weld;
     o.execution.settle_time = settle;
     o.scene.timestep = timestep;
-    if (std::getenv("HTAMP_SIM_TRACE")) o.trace = stderr;
+    o.trace = stderr_if_set("HTAMP_SIM_TRACE");
     return o;
   }
 };

@@ -33,7 +33,7 @@ bool execute_and_judge(const scene::Problem& problem, const sim::HybridPlan& pla
   sim::RunOptions ro;
   ro.execution.weld_grasps = weld;
   ro.thresholds = thresholds;
-  if (std::getenv("HTAMP_SIM_TRACE")) ro.trace = stderr;
+  ro.trace = stderr_if_set("HTAMP_SIM_TRACE");
   sim::PlanRunner runner(problem, ro);
   const sim::Verdict v = runner.run(plan, label);
   std::cout << sim::verdict_to_json(v) << "\n";
@@ -151,9 +151,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->callback([args, &ctx] {
     motion::quiet_ompl_logging();
     const scene::Problem problem = scene::load_problem_file(args->problem);
-    // The environment is read here, at the program's edge; the planner is handed where to narrate.
     baselines::PlannerSettings settings = args->settings;
-    if (std::getenv("HTAMP_DEBUG")) settings.log = stderr;
+    settings.log = stderr_if_set("HTAMP_DEBUG");
     const auto planner = baselines::make_planner(args->planner, settings);
     const baselines::PlannerOutcome r = planner->solve(problem);
     std::printf("planner: %s\n", planner->name());

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace htamp::cli {
@@ -50,6 +52,10 @@ inline const CLI::Validator& seconds() {
       "SECONDS");
   return v;
 }
+
+// Diagnostic streams are switched on by environment variables, read here at the program's edge only:
+// stderr when `variable` is set (HTAMP_DEBUG, HTAMP_SIM_TRACE), else null (silent).
+inline std::FILE* stderr_if_set(const char* variable) { return std::getenv(variable) ? stderr : nullptr; }
 
 // The shared parent of every layer's "htamp bench <what>": whichever layer registers first creates it.
 inline CLI::App* bench_command(CLI::App& app) {

@@ -72,6 +72,7 @@ scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const ge
     // A seed without a witnessed scene is refused once: the other runs of the scene read why.
     const std::string refused = file.empty() ? "" : file + ".refused";
     if (!refused.empty() && fs::exists(refused)) throw InputError(read_text_file(refused));
+    if (!file.empty()) fs::create_directories(fs::path(file).parent_path());
     scene::ClutterParams params;
     params.objects = g.clutter_objects;
     params.seed = scene_seed;
@@ -81,13 +82,11 @@ scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const ge
       p = tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
     } catch (const InputError& e) {
       if (refused.empty()) throw;
-      fs::create_directories(fs::path(refused).parent_path());
       write_file_atomically(refused, e.what());
       throw;
     }
     if (file.empty()) return p;
     // Every run plans on the scene as read back from its file, the first one too: same input, same plan.
-    fs::create_directories(fs::path(file).parent_path());
     write_file_atomically(file, scene::write_problem_yaml(p));
     return scene::load_problem_file(file);
   }

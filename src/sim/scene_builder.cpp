@@ -136,7 +136,7 @@ std::string compose_scene_mjcf(const Problem& problem, const std::string& robot_
   // mj_step1/mj_step2 to feed the controller's bias forces, which RK4 does not allow.
   // multiccd: MuJoCo's general convex collider gives a cylinder standing on the table one contact point, and
   // the cylinders rocked and walked off the table while nothing touched them (every physics failure of the
-  // clutter sweep at 6c7874d was a cylinder); with several points they stand.
+  // clutter sweep before it was a cylinder); with several points they stand.
   tail << "  <option timestep=\"" << options.timestep
        << "\" cone=\"elliptic\" impratio=\"10\" integrator=\"Euler\"><flag multiccd=\"enable\"/></option>\n";
   tail << "  <visual><global offwidth=\"" << options.offscreen_width << "\" offheight=\"" << options.offscreen_height

@@ -114,6 +114,19 @@ TEST(IsolatedRuns, AStopRequestEndsTheSweepWithWhatFinished) {
 // A clutter scene is made once per sweep and kept in the output folder: every run of it (here both planner
 // seeds, in parallel) plans on the file that is there. The file put there first is a plain generated scene
 // under another name, so a run that generated its own would show the benchmark's name instead.
+// The runs of one clutter scene (N = 15, seed 7) with planner seeds 1 and 2, planned only, resumed in `out`
+// (whose scenes/ the test has prepared).
+SweepResult plan_clutter_15_seed_7(const fs::path& out, int jobs) {
+  const Experiment e = load_experiment_string(
+      "name: kept\ntimeout: 20\nexecute: false\nplanner_seeds: [1, 2]\ngroups: [{label: c, clutter: {objects: 15, seeds: [7]}}]\n",
+      "kept.yaml");
+  SweepOptions o;
+  o.out_dir = out.string();
+  o.existing = ExistingOutput::Resume;
+  o.jobs = jobs;
+  return run_experiment(e, robot(), o);
+}
+
 TEST(SceneFiles, RunsOfAClutterSceneReadTheSweepsSceneFile) {
   const fs::path out = fs::temp_directory_path() / ("htamp-scene-files-" + std::to_string(::getpid()));
   fs::remove_all(out);
@@ -124,14 +137,7 @@ TEST(SceneFiles, RunsOfAClutterSceneReadTheSweepsSceneFile) {
   scene::Problem p = scene::generate_clutter(params).problem;
   p.name = "kept-scene";
   std::ofstream(out / "scenes" / "clutter_15_s7.yaml") << scene::write_problem_yaml(p);
-  const Experiment e = load_experiment_string(
-      "name: kept\ntimeout: 20\nexecute: false\nplanner_seeds: [1, 2]\ngroups: [{label: c, clutter: {objects: 15, seeds: [7]}}]\n",
-      "kept.yaml");
-  SweepOptions o;
-  o.out_dir = out.string();
-  o.existing = ExistingOutput::Resume;
-  o.jobs = 2;
-  const SweepResult r = run_experiment(e, robot(), o);
+  const SweepResult r = plan_clutter_15_seed_7(out, 2);
   ASSERT_EQ(r.runs.size(), 2u);
   for (const RunRecord& run : r.runs) EXPECT_EQ(run.problem, "kept-scene") << run.run_id << ": " << run.message;
   fs::remove_all(out);
@@ -143,13 +149,7 @@ TEST(SceneFiles, ASeedRefusedOnceIsRefusedForEachOfItsRunsWithTheReason) {
   fs::create_directories(out / "scenes");
   // What the generator leaves when no variant of the seed has a witness (generating takes minutes).
   std::ofstream(out / "scenes" / "clutter_15_s7.yaml.refused") << "clutter: none of 24 scenes for N = 15, seed 7 has a witness";
-  const Experiment e = load_experiment_string(
-      "name: refused\ntimeout: 20\nexecute: false\nplanner_seeds: [1, 2]\ngroups: [{label: c, clutter: {objects: 15, seeds: [7]}}]\n",
-      "refused.yaml");
-  SweepOptions o;
-  o.out_dir = out.string();
-  o.existing = ExistingOutput::Resume;
-  const SweepResult r = run_experiment(e, robot(), o);
+  const SweepResult r = plan_clutter_15_seed_7(out, 1);
   ASSERT_EQ(r.runs.size(), 2u);
   for (const RunRecord& run : r.runs) {
     EXPECT_EQ(run.planner, "error") << run.run_id;
