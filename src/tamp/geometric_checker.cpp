@@ -18,7 +18,7 @@ Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
 }  // namespace
 
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
-                std::optional<int> held_grasp, bool* placed) {
+                std::optional<int> held_grasp, bool* placed, std::set<std::string>* blockers) {
   if (placed) *placed = false;
   const SlotParams& sp = ctx.slots.params();
   const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
@@ -48,6 +48,7 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
       ctx.slots.assign(object, slot, p.pose);
       return t.grasp;
     }
+    if (blockers) blockers->insert(t.blockers.begin(), t.blockers.end());
   }
   return -1;
 }
@@ -162,8 +163,22 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
         int grasp = -1;
         if (!to) {
           bool placed = false;
-          grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed);
+          std::set<std::string> blockers;
+          grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers);
           if (grasp < 0) {
+            // In the way only where the relaxed plan carried them: an order the search has to find, not a
+            // fact about this arm; their places are sampled again, else nothing is learned.
+            std::vector<int> misplaced;
+            for (const std::string& name : blockers) {
+              const int b = ctx_.reasoner.object_index(name);
+              if (carried.count(b)) misplaced.push_back(b);
+            }
+            if (!misplaced.empty()) {
+              if (!may_resample) continue;
+              for (int b : misplaced) ctx_.slots.forget(b, carried[b]);
+              resampled = true;
+              return out;
+            }
             // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
             if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) continue;
             if (placed ? reject({g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <set>
+#include <string>
 
 #include "tamp/hybrid_context.h"
 #include "task/checked_heuristic.h"
@@ -39,8 +40,9 @@ class GeometricChecker : public task::RelaxedPlanChecker {
 
 // Samples a slot's pose for `object` carried by `arm` so that the transfer from `from` works (spatial then
 // manipulation reasoning, up to SlotParams::attempts times); assigns it on success. Shared with the lazy
-// motion planner. Returns the transfer grasp, or -1; `placed` (optional): spatial reasoning found a place.
+// motion planner. Returns the transfer grasp, or -1; `placed` (optional): spatial reasoning found a place;
+// `blockers` (optional): the movable objects in the way of the failed transfers.
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
-                std::optional<int> held_grasp, bool* placed = nullptr);
+                std::optional<int> held_grasp, bool* placed = nullptr, std::set<std::string>* blockers = nullptr);
 
 }  // namespace htamp::tamp
