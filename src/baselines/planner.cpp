@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <set>
 
+#include "baselines/ap1_refine.h"
 #include "baselines/ap2_kpiece.h"
 #include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
@@ -61,6 +62,42 @@ class HtampAdapter : public Planner {
   geometry::RobotModel robot_;
 };
 
+class Ap1Adapter : public Planner {
+ public:
+  explicit Ap1Adapter(const PlannerSettings& s)
+      : settings_(s), robot_(geometry::RobotModel::from_urdf_file(geometry::default_urdf_path())) {}
+  const char* name() const override { return "ap1"; }
+  PlannerOutcome solve(const scene::Problem& problem) override {
+    Ap1Options o;
+    o.seed = settings_.seed;
+    o.timeout = settings_.timeout;
+    o.restarts = settings_.trials;
+    o.motion.clearance = settings_.clearance;
+    o.log = settings_.log;
+    const Ap1Result r = solve_ap1(problem, robot_, o);
+    PlannerOutcome out;
+    out.status = r.status;
+    out.message = r.message;
+    out.plan = r.plan;
+    out.hybrid = r.hybrid;
+    out.times = r.times;
+    out.counters.objects_moved = objects_named(r.hybrid);
+    out.counters.replans = r.replans + r.restarts;
+    out.counters.motion_planner_calls = r.motion_queries;
+    out.counters.heuristic_evaluations = r.evaluated;
+    out.counters.learned_facts = r.learned_facts;
+    char line[320];
+    std::snprintf(line, sizeof(line), "ap1: %ld task plans, %d re-plans after refinement failures, %d restarts",
+                  r.task_plans, r.replans, r.restarts);
+    out.details = line;
+    return out;
+  }
+
+ private:
+  PlannerSettings settings_;
+  geometry::RobotModel robot_;
+};
+
 class Ap2Adapter : public Planner {
  public:
   explicit Ap2Adapter(const PlannerSettings& s) : settings_(s) {}
@@ -105,12 +142,13 @@ const char* status_name(PlannerOutcome::Status s) {
 }
 
 const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names{"htamp", "ap2"};
+  static const std::vector<std::string> names{"htamp", "ap1", "ap2"};
   return names;
 }
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerSettings& settings) {
   if (name == "htamp") return std::make_unique<HtampAdapter>(settings);
+  if (name == "ap1") return std::make_unique<Ap1Adapter>(settings);
   if (name == "ap2") return std::make_unique<Ap2Adapter>(settings);
   return nullptr;
 }

@@ -1,4 +1,4 @@
-// `htamp solve PROBLEM.yaml [--planner htamp|ap2]`: one planner end to end (src/tamp, src/baselines).
+// `htamp solve PROBLEM.yaml [--planner htamp|ap1|ap2]`: one planner end to end (src/tamp, src/baselines).
 // Prints the symbolic plan, the time split (task / reasoning / motion) and the counters every planner
 // reports; --out writes the hybrid plan (htamp-plan v1), --execute runs it in MuJoCo and prints the physics
 // verdict (Ap2's verdict allows pushed objects, not fallen or tipped ones). Exit codes (command.h): 0 solved
@@ -133,7 +133,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem (HTAMP or a baseline), optionally run it in MuJoCo");
   cmd->add_option("problem", args->problem, "problem file (YAML)")->required();
-  cmd->add_option("--planner", args->planner, "htamp (default) or ap2 (KPIECE over MuJoCo states, grasp problems)")
+  cmd->add_option("--planner", args->planner, "htamp (default), ap1 (plan, refine, re-plan from the failure) or ap2 (KPIECE over MuJoCo states, grasp problems)")
       ->check(CLI::IsMember(baselines::planner_names()));
   cmd->add_option("--seed,-s", args->settings.seed, "seed of every random choice (default 1)")
       ->transform(unsigned_decimal());

@@ -1,4 +1,4 @@
-add_executable(baselines_test propagator_test.cpp ap2_test.cpp)
+add_executable(baselines_test propagator_test.cpp ap1_test.cpp ap2_test.cpp)
 target_link_libraries(baselines_test PRIVATE htamp_baselines GTest::gtest_main)
 gtest_discover_tests(baselines_test DISCOVERY_TIMEOUT 30)
 

@@ -1,5 +1,5 @@
 // `htamp solve --planner`: every planner prints the same time split and counters; Ap2 on a problem that is
-// not a grasp is "not applicable" (exit 1); an unknown planner is bad input (exit 2).
+// not a grasp is "not applicable" (exit 1); an unknown planner is bad input (exit 2); Ap1's plan holds in MuJoCo.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -39,6 +39,17 @@ TEST(SolvePlannerCli, Ap2PrintsTheCommonTimeSplitAndCounters) {
   // Counters Ap2 does not have read as such, not as -1.
   EXPECT_NE(r.output.find("heuristic evaluations n/a, learned facts n/a"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ap2: 4"), std::string::npos) << r.output;  // 40 .. 43 propagations
+}
+
+// Ap1 on a generated clutter scene: planned, refined, run in MuJoCo; exit 0 only when the physics says so.
+TEST(SolvePlannerCli, Ap1SolvesAClutterSceneThatHoldsInPhysics) {
+  const std::string problem = testing::TempDir() + "/ap1_c15.yaml";
+  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::baselines::clutter(15, 1));
+  const auto r = run_htamp("solve " + problem + " --planner ap1 --execute");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("planner: ap1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("physics verdict: success"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("re-plans after refinement failures"), std::string::npos) << r.output;
 }
 
 }  // namespace
