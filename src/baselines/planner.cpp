@@ -19,6 +19,18 @@ int objects_named(const sim::HybridPlan& plan) {
   return static_cast<int>(names.size());
 }
 
+// The counters of a planner that picks and places (HTAMP, Ap1): every one it has.
+PlannerCounters pick_place_counters(const sim::HybridPlan& plan, int replans, long motion_calls, long evaluations,
+                                    long facts) {
+  PlannerCounters c;
+  c.objects_moved = objects_named(plan);
+  c.replans = replans;
+  c.motion_planner_calls = motion_calls;
+  c.heuristic_evaluations = evaluations;
+  c.learned_facts = facts;
+  return c;
+}
+
 class HtampAdapter : public Planner {
  public:
   // The robot model is read once per planner, not once per problem solved.
@@ -42,11 +54,8 @@ class HtampAdapter : public Planner {
     out.plan = r.plan;
     out.hybrid = r.hybrid;
     out.times = {r.times.grounding + r.times.task, r.times.reasoning, r.times.motion, r.times.total};
-    out.counters.objects_moved = objects_named(r.hybrid);
-    out.counters.replans = std::max(0, r.trials - 1);
-    out.counters.motion_planner_calls = r.motion_queries;
-    out.counters.heuristic_evaluations = r.evaluated;
-    out.counters.learned_facts = r.learned_facts;
+    out.counters = pick_place_counters(r.hybrid, std::max(0, r.trials - 1), r.motion_queries, r.evaluated,
+                                       r.learned_facts);
     char line[320];
     std::snprintf(line, sizeof(line),
                   "task: %d facts, %d actions; trials %d; evaluated %ld, expanded %ld, heuristic updates %ld, "
@@ -81,11 +90,8 @@ class Ap1Adapter : public Planner {
     out.plan = r.plan;
     out.hybrid = r.hybrid;
     out.times = r.times;
-    out.counters.objects_moved = objects_named(r.hybrid);
-    out.counters.replans = r.replans + r.restarts;
-    out.counters.motion_planner_calls = r.motion_queries;
-    out.counters.heuristic_evaluations = r.evaluated;
-    out.counters.learned_facts = r.learned_facts;
+    out.counters = pick_place_counters(r.hybrid, r.replans + r.restarts, r.motion_queries, r.evaluated,
+                                       r.learned_facts);
     char line[320];
     std::snprintf(line, sizeof(line), "ap1: %ld task plans, %d re-plans after refinement failures, %d restarts",
                   r.task_plans, r.replans, r.restarts);

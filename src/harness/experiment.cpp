@@ -1,11 +1,13 @@
 #include "harness/experiment.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "baselines/planner.h"
 #include "core/fingerprint.h"
 #include "core/file.h"
 #include "core/yaml_reader.h"
@@ -68,8 +70,9 @@ ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::str
 
 
 const std::set<std::string>& experiment_keys() {
-  static const std::set<std::string> keys{"name",         "timeout", "trials", "planner_seeds", "execute", "groups",
-                                          "run_limit",    "memory_limit", "media", "media_video", "settle"};
+  static const std::set<std::string> keys{"name",      "timeout",      "trials", "planner_seeds", "planners",
+                                          "execute",   "groups",       "run_limit", "memory_limit", "media",
+                                          "media_video", "settle"};
   return keys;
 }
 
@@ -91,6 +94,29 @@ std::string emit(const YAML::Node& n) {
   return std::string(out.c_str()) + "\n";
 }
 
+// One planner's name or a list of them, each known to baselines::make_planner, none twice.
+std::vector<std::string> planners(const YamlReader& r, const YAML::Node& n) {
+  std::vector<std::string> out;
+  auto add = [&](const YAML::Node& item) {
+    const std::string name = r.text(item, "planners");
+    const std::vector<std::string>& known = baselines::planner_names();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      r.fail(item, "unknown planner '" + name + "' (known: " + list + ")");
+    }
+    if (std::find(out.begin(), out.end(), name) != out.end()) r.fail(item, "planner '" + name + "' listed twice");
+    out.push_back(name);
+  };
+  if (n.IsSequence()) {
+    for (const auto& item : n) add(item);
+  } else {
+    add(n);
+  }
+  if (out.empty()) r.fail(n, "planners must not be empty");
+  return out;
+}
+
 Media media_of(const YamlReader& r, const YAML::Node& n) {
   const std::string m = r.text(n, "media");
   if (m == "none") return Media::None;
@@ -108,17 +134,20 @@ std::vector<RunSpec> list_runs(const Experiment& e) {
     const std::vector<uint64_t> scene_seeds = generated ? g.scene_seeds : std::vector<uint64_t>{0};
     std::map<std::string, int> seen;
     for (uint64_t scene_seed : scene_seeds)
-      for (uint64_t planner_seed : e.planner_seeds) {
-        RunSpec s;
-        s.index = static_cast<int>(out.size());
-        s.group = &g;
-        s.scene_seed = scene_seed;
-        s.planner_seed = planner_seed;
-        s.id = g.label + "/scene" + std::to_string(scene_seed) + "/seed" + std::to_string(planner_seed);
-        const int repeat = seen[s.id]++;
-        if (repeat > 0) s.id += '#' + std::to_string(repeat);
-        out.push_back(s);
-      }
+      for (const std::string& planner : e.planners)
+        for (uint64_t planner_seed : e.planner_seeds) {
+          RunSpec s;
+          s.index = static_cast<int>(out.size());
+          s.group = &g;
+          s.scene_seed = scene_seed;
+          s.planner_seed = planner_seed;
+          s.planner = planner;
+          s.id = g.label + (planner == "htamp" ? "" : "/" + planner) + "/scene" + std::to_string(scene_seed) +
+                 "/seed" + std::to_string(planner_seed);
+          const int repeat = seen[s.id]++;
+          if (repeat > 0) s.id += '#' + std::to_string(repeat);
+          out.push_back(s);
+        }
   }
   return out;
 }
@@ -154,6 +183,7 @@ Experiment load_experiment_string(const std::string& yaml, const std::string& so
   if (root["media"]) e.media = media_of(r, root["media"]);
   if (root["media_video"]) e.media_video = r.boolean(root["media_video"], "media_video");
   if (root["planner_seeds"]) e.planner_seeds = seeds(r, root["planner_seeds"], "planner_seeds");
+  if (root["planners"]) e.planners = planners(r, root["planners"]);
   if (root["execute"]) e.execute = r.boolean(root["execute"], "execute");
   if (root["settle"]) {
     e.settle = r.number(root["settle"], "settle");

@@ -7,6 +7,7 @@
 //   memory_limit: 4096             # MB of address space per run
 //   media: failures                # contact sheets of failed runs (all, none); media_video: true adds MP4s
 //   planner_seeds: [1, 2, 3]       # or one integer; every problem is planned once per seed
+//   planners: [htamp, ap1, ap2]    # or one name (default htamp); every problem and seed by each
 //   execute: true                  # run every plan in MuJoCo: success is the physics verdict
 //   settle: 1.0                    # simulated s after the last step before the verdict
 //   groups:
@@ -53,6 +54,7 @@ struct Experiment {
   bool media_video = false;            // ... and an MP4
   int trials = 20;                     // HTAMP restarts per run (tamp::HtampOptions::max_trials)
   std::vector<uint64_t> planner_seeds{1};
+  std::vector<std::string> planners{"htamp"};  // every run is planned by each (baselines/planner.h names)
   bool execute = true;
   double settle = 1.0;                 // simulated s after the plan's last step, before the verdict
   std::vector<ProblemGroup> groups;
@@ -60,12 +62,14 @@ struct Experiment {
   std::string config_hash;             // FNV-1a of config_as_run without the media keys: which runs belong together
 };
 
-// The runs of an experiment, in order: every group, every scene seed, every planner seed.
+// The runs of an experiment, in order: every group, every scene seed, every planner, every planner seed.
 struct RunSpec {
   int index = 0;                       // position in the list
   const ProblemGroup* group = nullptr;
   uint64_t scene_seed = 0, planner_seed = 0;
-  std::string id;                      // "<label>/scene<S>/seed<P>", "#k" added for the k-th repeat
+  std::string planner = "htamp";
+  std::string id;                      // "<label>/scene<S>/seed<P>" ("<label>/<planner>/scene..." for a
+                                       // baseline), "#k" added for the k-th repeat
 };
 std::vector<RunSpec> list_runs(const Experiment& experiment);
 

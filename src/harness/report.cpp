@@ -49,16 +49,21 @@ std::pair<double, double> wilson_interval(int successes, int n) {
   return {std::max(0.0, center - half), std::min(1.0, center + half)};
 }
 
+std::string group_key(const RunRecord& r) {
+  return r.planner_name == "htamp" ? r.label : r.label + " (" + r.planner_name + ")";
+}
+
 std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
   std::vector<GroupSummary> out;
   std::map<std::string, std::vector<const RunRecord*>> by_label;
   for (const RunRecord& r : runs) {
-    if (!by_label.count(r.label)) {
+    const std::string key = group_key(r);
+    if (!by_label.count(key)) {
       GroupSummary g;
-      g.label = r.label;
+      g.label = key;
       out.push_back(g);
     }
-    by_label[r.label].push_back(&r);
+    by_label[key].push_back(&r);
   }
   for (GroupSummary& g : out) {
     const auto& rs = by_label[g.label];
@@ -192,7 +197,7 @@ std::string summary_json(const std::vector<RunRecord>& runs, const std::string& 
   for (const GroupSummary& g : summarize(runs)) {
     std::vector<double> totals;
     for (const RunRecord& r : runs)
-      if (r.label == g.label) totals.push_back(r.t_total);
+      if (group_key(r) == g.label) totals.push_back(r.t_total);
     nlohmann::json j{{"label", g.label},          {"objects", g.objects},         {"runs", g.runs},
                      {"planned", g.planned},      {"successes", g.successes},     {"success_rate", g.success_rate},
                      {"wilson_low", g.wilson_low}, {"wilson_high", g.wilson_high}, {"median_total", g.median_total},

@@ -32,6 +32,9 @@ struct GroupSummary {
 
 // Groups in order of first appearance.
 std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs);
+// The summary a run belongs to: its group's label, with the planner's name for a baseline
+// ("clutter-15 (ap1)"), so that each planner's runs get their own rows.
+std::string group_key(const RunRecord& r);
 
 // The 95 % Wilson score interval [low, high] of `successes` out of `n` (z = 1.96); [0, 1] for n = 0.
 std::pair<double, double> wilson_interval(int successes, int n);

@@ -48,6 +48,7 @@ const std::vector<RunField>& run_fields() {
       {"first_failing_step", &R::first_failing_step, false},
       {"motion_calls", &R::motion_calls, false},
       {"learned_facts", &R::learned_facts, false},
+      {"planner_name", &R::planner_name, false},
   };
   return fields;
 }

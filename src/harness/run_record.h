@@ -38,6 +38,7 @@ struct RunRecord {
   std::string first_failing_step;  // "k: label" of the first plan step after which something went wrong
   long motion_calls = 0;         // motion-planner (RRT-Connect) queries, cached answers not counted
   long learned_facts = 0;        // facts the geometric heuristic learned (isCrit + UnReach + Infeas)
+  std::string planner_name = "htamp";  // which planner ran: "htamp", "ap1", "ap2" (baselines/planner.h)
 
   std::string verdict_json;      // the physics verdict in full (runs.jsonl only; "" when not executed)
 };

@@ -16,6 +16,7 @@
 #include <ostream>
 #include <set>
 
+#include "baselines/planner.h"
 #include "core/error.h"
 #include "core/file.h"
 #include "harness/child_process.h"
@@ -110,11 +111,12 @@ render::RecordingOptions media_options(const scene::Problem& problem, const std:
 }
 
 void execute(const Experiment& e, const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& stem,
-             const std::string& out_dir, RunRecord& r) {
+             const std::string& out_dir, const sim::VerdictThresholds& thresholds, RunRecord& r) {
   const bool record_all = e.media == Media::All && !out_dir.empty();
   auto t0 = std::chrono::steady_clock::now();
   sim::RunOptions physics;
   physics.execution.settle_time = e.settle;
+  physics.thresholds = thresholds;
   sim::PlanRunner runner(problem, physics);
   std::unique_ptr<render::FrameRecorder> recorder;
   if (record_all) recorder = std::make_unique<render::FrameRecorder>(runner.model(), media_options(problem, stem, out_dir, e.media_video));
@@ -145,6 +147,7 @@ void set_identity(const Experiment& e, const RunSpec& spec, RunRecord& r) {
   r.planner_seed = spec.planner_seed;
   r.run_id = spec.id;
   r.run_index = spec.index;
+  r.planner_name = spec.planner;
   r.config_hash = e.config_hash;
 }
 
@@ -167,33 +170,62 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     const scene::Problem problem = make_problem(*spec.group, spec.scene_seed, robot, r.objects, out_dir);
     r.problem = problem.name;
     if (scene_ready) scene_ready(r);
-    tamp::HtampOptions o;
-    o.seed = spec.planner_seed;
-    o.timeout = e.timeout;
-    o.max_trials = e.trials;
-    const tamp::HtampResult result = tamp::solve_htamp(problem, robot, o);
-    r.planner = tamp::status_name(result.status);
-    r.trials = result.trials;
-    r.evaluated = result.evaluated;
-    r.motion_calls = result.motion_queries;
-    r.learned_facts = result.learned_facts;
-    r.t_total = result.times.total;
-    r.t_grounding = result.times.grounding;
-    r.t_task = result.times.task;
-    r.t_reasoning = result.times.reasoning;
-    r.t_motion = result.times.motion;
-    r.t_reachability = result.times.reachability;
-    r.t_spatial = result.times.spatial;
-    r.t_manipulation = result.times.manipulation;
-    r.message = result.message;
-    if (result.status != tamp::HtampResult::Status::Solved) return r;
-    r.plan_length = static_cast<int>(result.plan.size());
-    r.plan_hash = plan_hash(result.plan);
+    sim::HybridPlan hybrid;
+    sim::VerdictThresholds thresholds;
+    if (spec.planner == "htamp") {
+      tamp::HtampOptions o;
+      o.seed = spec.planner_seed;
+      o.timeout = e.timeout;
+      o.max_trials = e.trials;
+      tamp::HtampResult result = tamp::solve_htamp(problem, robot, o);
+      r.planner = tamp::status_name(result.status);
+      r.trials = result.trials;
+      r.evaluated = result.evaluated;
+      r.motion_calls = result.motion_queries;
+      r.learned_facts = result.learned_facts;
+      r.t_total = result.times.total;
+      r.t_grounding = result.times.grounding;
+      r.t_task = result.times.task;
+      r.t_reasoning = result.times.reasoning;
+      r.t_motion = result.times.motion;
+      r.t_reachability = result.times.reachability;
+      r.t_spatial = result.times.spatial;
+      r.t_manipulation = result.times.manipulation;
+      r.message = result.message;
+      if (result.status != tamp::HtampResult::Status::Solved) return r;
+      r.plan_length = static_cast<int>(result.plan.size());
+      r.plan_hash = plan_hash(result.plan);
+      hybrid = std::move(result.hybrid);
+    } else {
+      // A baseline through the planners' common interface: the same time split and counters.
+      baselines::PlannerSettings settings;
+      settings.seed = spec.planner_seed;
+      settings.timeout = e.timeout;
+      settings.trials = e.trials;
+      const auto planner = baselines::make_planner(spec.planner, settings);
+      if (!planner) throw InputError("unknown planner '" + spec.planner + "'");
+      baselines::PlannerOutcome result = planner->solve(problem);
+      r.planner = baselines::status_name(result.status);
+      r.trials = result.counters.replans + 1;
+      r.evaluated = std::max(0L, result.counters.heuristic_evaluations);
+      r.motion_calls = std::max(0L, result.counters.motion_planner_calls);
+      r.learned_facts = std::max(0L, result.counters.learned_facts);
+      r.t_total = result.times.total;
+      r.t_task = result.times.task;
+      r.t_reasoning = result.times.reasoning;
+      r.t_motion = result.times.motion;
+      r.message = result.message;
+      if (result.status != baselines::PlannerOutcome::Status::Solved) return r;
+      r.plan_length = static_cast<int>(result.plan.size());
+      r.plan_hash = plan_hash(result.plan);
+      hybrid = std::move(result.hybrid);
+      thresholds = result.thresholds;
+    }
     const std::string stem = file_stem(spec.id);
     if (!out_dir.empty()) {
       fs::create_directories(fs::path(out_dir) / "plans");
       const fs::path file = fs::path(out_dir) / "plans" / (stem + ".json");
-      sim::write_plan_file(result.hybrid, file.string() + ".tmp");
+      sim::write_plan_file(hybrid, file.string() + ".tmp");
       fs::rename(file.string() + ".tmp", file);
     }
     if (!e.execute) {
@@ -201,7 +233,7 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
       return r;
     }
     if (executing) executing(r);
-    execute(e, problem, result.hybrid, stem, out_dir, r);
+    execute(e, problem, hybrid, stem, out_dir, thresholds, r);
   } catch (const std::bad_alloc&) {
     throw;  // the run's process reports it as out of memory
   } catch (const std::exception& ex) {  // InputError and anything else: recorded, and on to the next run
@@ -293,7 +325,7 @@ void check_groups(const Experiment& e, SweepResult& out) {
     if (!g.require) continue;
     int runs = 0, successes = 0;
     for (const RunRecord& r : out.runs)
-      if (r.label == g.label) {
+      if (r.label == g.label && r.planner_name == e.planners.front()) {  // the planner under test
         ++runs;
         successes += r.success;
       }

@@ -114,6 +114,35 @@ TEST(Experiment, MissingFileIsAnInputError) {
   EXPECT_THROW(load_experiment_file("/nonexistent/exp.yaml"), InputError);
 }
 
+TEST(Experiment, EachPlannerPlansEveryProblemAndSeed) {
+  const Experiment e = load_experiment_string(
+      "name: x\nplanners: [htamp, ap1]\nplanner_seeds: [1, 2]\ngroups: [{label: pp, pick_place: {seeds: [3]}}]\n",
+      "exp.yaml");
+  EXPECT_EQ(e.planners, (std::vector<std::string>{"htamp", "ap1"}));
+  const std::vector<RunSpec> runs = list_runs(e);
+  ASSERT_EQ(runs.size(), 4u);
+  // HTAMP's run ids are those of an experiment without the key (resume keeps working); a baseline's name it.
+  EXPECT_EQ(runs[0].id, "pp/scene3/seed1");
+  EXPECT_EQ(runs[1].id, "pp/scene3/seed2");
+  EXPECT_EQ(runs[2].id, "pp/ap1/scene3/seed1");
+  EXPECT_EQ(runs[3].id, "pp/ap1/scene3/seed2");
+  EXPECT_EQ(runs[2].planner, "ap1");
+  EXPECT_EQ(load_experiment_string("name: x\nplanners: ap2\ngroups: [{label: a, clutter: {objects: 15}}]\n", "exp.yaml")
+                .planners,
+            (std::vector<std::string>{"ap2"}));
+  EXPECT_EQ(load_experiment_string("name: x\ngroups: [{label: a, clutter: {objects: 15}}]\n", "exp.yaml").planners,
+            (std::vector<std::string>{"htamp"}));
+  EXPECT_NE(error_of("name: x\nplanners: [htamp, ap9]\ngroups: [{label: a, clutter: {objects: 15}}]\n")
+                .find("exp.yaml:2:19: unknown planner 'ap9' (known: htamp, ap1, ap2)"),
+            std::string::npos)
+      << error_of("name: x\nplanners: [htamp, ap9]\ngroups: [{label: a, clutter: {objects: 15}}]\n");
+  EXPECT_NE(error_of("name: x\nplanners: [ap1, ap1]\ngroups: [{label: a, clutter: {objects: 15}}]\n")
+                .find("listed twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: x\nplanners: []\ngroups: [{label: a, clutter: {objects: 15}}]\n").find("must not be empty"),
+            std::string::npos);
+}
+
 TEST(Experiment, TheRepositoryExperimentsLoad) {
   for (const char* name : {"clutter.yaml", "tray_shelf.yaml", "ci.yaml"}) {
     Experiment e = load_experiment_file(std::string(HTAMP_SOURCE_DIR) + "/experiments/" + name);

@@ -242,6 +242,32 @@ TEST(SweepCli, MediaAllWritesEachRunsContactSheet) {
   EXPECT_EQ(read_run_csv((d / "out" / "runs.csv").string())[0].physics, "success");
 }
 
+// `planners: [htamp, ap1]`: both plan the same scene; each run records its planner, the report gives each
+// planner its own row, and the group's require judges the planner listed first.
+TEST(SweepCli, EachPlannerGetsItsRunsAndItsRow) {
+  const fs::path d = fresh_dir("planners");
+  const fs::path cfg = d / "two.yaml";
+  std::ofstream(cfg) << "name: two\ntimeout: 30\nplanners: [htamp, ap1]\n"
+                        "groups: [{label: pp, pick_place: {seeds: [2]}, require: 1.0}]\n";
+  const auto o = run_htamp(words({"sweep", cfg.string(), "--out", (d / "out").string()}));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const std::vector<RunRecord> runs = read_run_csv((d / "out" / "runs.csv").string());
+  ASSERT_EQ(runs.size(), 2u);
+  std::map<std::string, RunRecord> by_planner;
+  for (const RunRecord& r : runs) by_planner[r.planner_name] = r;
+  ASSERT_EQ(by_planner.count("htamp"), 1u);
+  ASSERT_EQ(by_planner.count("ap1"), 1u);
+  EXPECT_EQ(by_planner["ap1"].run_id, "pp/ap1/scene2/seed1");
+  EXPECT_EQ(by_planner["ap1"].physics, "success") << by_planner["ap1"].message;
+  EXPECT_GT(by_planner["ap1"].motion_calls, 0);
+  EXPECT_EQ(by_planner["htamp"].physics, "success") << by_planner["htamp"].message;
+  std::ifstream in(d / "out" / "report.md");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("| pp | 1 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| pp (ap1) | 1 |"), std::string::npos) << report;
+  EXPECT_NE(o.output.find("check pp: success 100 %"), std::string::npos) << o.output;
+}
+
 TEST(SweepCli, SlurmWritesAnArrayJobAndItsMerge) {
   const fs::path d = fresh_dir("slurm");
   const auto o = run_htamp(words({"sweep", config(d), "--slurm", (d / "job").string(), "--shards 4 --set run_limit=50"}));
