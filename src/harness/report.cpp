@@ -61,6 +61,7 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
     if (!by_label.count(key)) {
       GroupSummary g;
       g.label = key;
+      g.planner = r.planner_name;
       out.push_back(g);
     }
     by_label[key].push_back(&r);
@@ -130,7 +131,7 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
   };
   if (any_clutter) {
     md << "## Table 1: success rate and planning time\n\n"
-       << "| problem | runs | success % ours | HTAMP (paper) | Ap1 | Ap2 | mean time ours s | median | max | HTAMP (paper) s | Ap1 s | Ap2 s | speed-up vs paper HTAMP (mean) |\n"
+       << "| problem | runs | success % measured | HTAMP (paper) | Ap1 | Ap2 | mean time measured s | median | max | HTAMP (paper) s | Ap1 s | Ap2 s | speed-up vs the paper's same planner (mean) |\n"
        << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const GroupSummary& g : groups) {
       auto p = paper_clutter_row(g.objects);
@@ -140,7 +141,8 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
          << t("%.3f", g.mean_total) << " | " << t("%.3f", g.median_total) << " | " << t("%.3f", g.max_total)
          << " | " << fmt("%.1f", p->time_htamp) << " | " << fmt("%.0f", p->time_ap1) << " | "
          << fmt("%.1f", p->time_ap2) << " | "
-         << speedup(p->time_htamp, g.mean_total) << " |\n";
+         << speedup(g.planner == "ap1" ? p->time_ap1 : g.planner == "ap2" ? p->time_ap2 : p->time_htamp, g.mean_total)
+         << " |\n";
     }
     md << "\n## Table 2: where the planning time goes (mean per run, s)\n\n"
        << "| problem | task search ours | geometric reasoning ours (reach / spatial / manip) | paper reach + spatial + manip | motion planning ours | paper motion |\n"

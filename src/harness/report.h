@@ -12,7 +12,8 @@
 namespace htamp::harness {
 
 struct GroupSummary {
-  std::string label;
+  std::string label;            // group_key: the group's label, with a baseline's name
+  std::string planner = "htamp";  // RunRecord::planner_name of its runs
   int objects = 0;              // of the group's scenes (0 if they differ)
   int runs = 0;
   int planned = 0;              // the planner returned a plan

@@ -164,5 +164,24 @@ TEST(Report, TablesStandBesideThePapersNumbers) {
   EXPECT_EQ(markdown_report({run("pick-place", 2, 1, 1, true, 0.1)}, "t").find("33-action"), std::string::npos);
 }
 
+// Runs of two planners on one group: a row each, and a baseline's speed-up is against the paper's same
+// planner (clutter-15: Ap1 32 s in the paper, HTAMP 10.1 s).
+TEST(Report, EachPlannerHasItsRowAndItsPapersTime) {
+  RunRecord ours = run("clutter-15", 15, 1, 1, true, 1.0);
+  RunRecord ap1 = run("clutter-15", 15, 1, 1, false, 16.0);
+  ap1.planner_name = "ap1";
+  const std::vector<GroupSummary> g = summarize({ours, ap1});
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_EQ(g[0].label, "clutter-15");
+  EXPECT_EQ(g[1].label, "clutter-15 (ap1)");
+  EXPECT_EQ(g[1].planner, "ap1");
+  EXPECT_EQ(g[1].successes, 0);
+  const std::string md = markdown_report({ours, ap1}, "sweep");
+  EXPECT_NE(md.find("| clutter-15 | 1 | 100 (1/1) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| clutter-15 (ap1) | 1 | 0 (0/1) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 10x |"), std::string::npos) << md;  // 10.1 s / 1 s
+  EXPECT_NE(md.find("| 2.0x |"), std::string::npos) << md;  // 32 s / 16 s
+}
+
 }  // namespace
 }  // namespace htamp::harness
