@@ -144,7 +144,7 @@ TEST(Experiment, EachPlannerPlansEveryProblemAndSeed) {
 }
 
 TEST(Experiment, TheRepositoryExperimentsLoad) {
-  for (const char* name : {"clutter.yaml", "tray_shelf.yaml", "ci.yaml"}) {
+  for (const char* name : {"clutter.yaml", "clutter_baselines.yaml", "tray_shelf.yaml", "ci.yaml"}) {
     Experiment e = load_experiment_file(std::string(HTAMP_SOURCE_DIR) + "/experiments/" + name);
     EXPECT_FALSE(e.groups.empty()) << name;
   }
