@@ -170,6 +170,8 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     const scene::Problem problem = make_problem(*spec.group, spec.scene_seed, robot, r.objects, out_dir);
     r.problem = problem.name;
     if (scene_ready) scene_ready(r);
+    bool solved = false;
+    std::vector<std::string> plan;  // symbolic actions
     sim::HybridPlan hybrid;
     sim::VerdictThresholds thresholds;
     if (spec.planner == "htamp") {
@@ -192,9 +194,8 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
       r.t_spatial = result.times.spatial;
       r.t_manipulation = result.times.manipulation;
       r.message = result.message;
-      if (result.status != tamp::HtampResult::Status::Solved) return r;
-      r.plan_length = static_cast<int>(result.plan.size());
-      r.plan_hash = plan_hash(result.plan);
+      solved = result.status == tamp::HtampResult::Status::Solved;
+      plan = std::move(result.plan);
       hybrid = std::move(result.hybrid);
     } else {
       // A baseline through the planners' common interface: the same time split and counters.
@@ -215,12 +216,14 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
       r.t_reasoning = result.times.reasoning;
       r.t_motion = result.times.motion;
       r.message = result.message;
-      if (result.status != baselines::PlannerOutcome::Status::Solved) return r;
-      r.plan_length = static_cast<int>(result.plan.size());
-      r.plan_hash = plan_hash(result.plan);
+      solved = result.status == baselines::PlannerOutcome::Status::Solved;
+      plan = std::move(result.plan);
       hybrid = std::move(result.hybrid);
       thresholds = result.thresholds;
     }
+    if (!solved) return r;
+    r.plan_length = static_cast<int>(plan.size());
+    r.plan_hash = plan_hash(plan);
     const std::string stem = file_stem(spec.id);
     if (!out_dir.empty()) {
       fs::create_directories(fs::path(out_dir) / "plans");

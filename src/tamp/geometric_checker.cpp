@@ -91,6 +91,13 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
   task::RelaxedPlanCheck out;
   std::map<int, int> carried;  // object -> the slot an earlier relaxed action carried it to
 
+  // Objects in the way only where this relaxed plan carried them: their places are sampled again and the
+  // check is redone.
+  auto resample = [&](const std::vector<int>& misplaced) {
+    for (int b : misplaced) ctx_.slots.forget(b, carried[b]);
+    resampled = true;
+    return out;
+  };
   auto reject = [&](std::vector<std::optional<task::FactId>> facts, long& counter) {
     for (const auto& f : facts)
       if (f && !s.test(*f)) out.facts_to_add.push_back(*f);
@@ -131,11 +138,7 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
             else misplaced.push_back(b);
           }
           if (reject(facts, stats_.iscrit)) return out;
-          if (!misplaced.empty() && may_resample) {
-            for (int b : misplaced) ctx_.slots.forget(b, carried[b]);
-            resampled = true;
-            return out;
-          }
+          if (!misplaced.empty() && may_resample) return resample(misplaced);
           std::vector<std::optional<task::FactId>> infeas;
           for (int b : misplaced) infeas.push_back(g.infeas(b, carried[b]));
           if (reject(infeas, stats_.infeas)) return out;
@@ -175,9 +178,7 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
             }
             if (!misplaced.empty()) {
               if (!may_resample) continue;
-              for (int b : misplaced) ctx_.slots.forget(b, carried[b]);
-              resampled = true;
-              return out;
+              return resample(misplaced);
             }
             // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
             if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) continue;
