@@ -187,23 +187,43 @@ Reasoner::Blocked Reasoner::best_blocked(DepthSearch& ds, Arm arm, int object, c
   return best;
 }
 
-int Reasoner::depth(DepthSearch& ds, int object, const std::set<int>& fixed) {
-  auto it = ds.memo.find(object);
-  if (it != ds.memo.end()) return it->second;
-  if (ds.open.count(object) || static_cast<int>(ds.open.size()) >= kMaxDepth) return kUnremovable;  // cycle / too deep
-  ds.open.insert(object);
-  int best = kUnremovable;
+// The least fixpoint of depth(o) = min over grasps of 1 + max over its blockers, by iterative deepening:
+// exact on blocking cycles (a depth-first search with a visited set is not: what it cut stays cut).
+bool Reasoner::removable_within(DepthSearch& ds, int object, int k, const std::set<int>& fixed) {
+  const auto key = std::make_pair(object, k);
+  if (auto it = ds.within.find(key); it != ds.within.end()) return it->second;
+  if (k > 0 && removable_within(ds, object, k - 1, fixed)) return ds.within[key] = true;
+  bool found = false;
+  const Pose& at = ds.world.poses[object];
   for (Arm arm : {Arm::Left, Arm::Right}) {
+    if (found) break;
     if (!arm_reach_.empty() && !arm_reach_[object][geometry::arm_index(arm)]) continue;
-    const Blocked b = best_blocked(ds, arm, object, fixed);
-    if (b.grasp < 0) continue;
-    const int d = b.count == 0 ? 0 : (b.depth >= kUnremovable ? kUnremovable : b.depth + 1);
-    best = std::min(best, d);
-    if (best == 0) break;
+    for (int g : candidate_grasps(arm, at, grasps_[object], params_.max_grasps)) {
+      const PickMotion& m = pick(ds.world, arm, object, at, g);
+      if (!m.kinematic || m.contacts.hard) continue;
+      if (k == 0 && !m.contacts.movable.empty()) continue;
+      bool all = true;
+      for (const std::string& name : m.contacts.movable) {
+        const int b = object_index(name);
+        if (b < 0 || fixed.count(b) || ds.excluded.count(b) || !removable_within(ds, b, k - 1, fixed)) {
+          all = false;
+          break;
+        }
+      }
+      if (all) {
+        found = true;
+        break;
+      }
+    }
   }
-  ds.open.erase(object);
-  ds.memo[object] = best;  // within one search (a cut cycle makes it an estimate)
-  return best;
+  return ds.within[key] = found;
+}
+
+int Reasoner::depth(DepthSearch& ds, int object, const std::set<int>& fixed) {
+  if (ds.excluded.count(object)) return kUnremovable;
+  for (int k = 0; k <= kMaxDepth; ++k)
+    if (removable_within(ds, object, k, fixed)) return k;
+  return kUnremovable;
 }
 
 int Reasoner::removal_depth(const WorldView& w, int object, const std::set<int>& fixed) {
@@ -217,7 +237,7 @@ ReachAnswer Reasoner::reach_removable(const WorldView& w, Arm arm, int object, c
   placed.poses[object] = at;
   placed.present[object] = true;
   DepthSearch ds = depth_search(placed);
-  ds.open.insert(object);
+  ds.excluded.insert(object);
   const Blocked b = best_blocked(ds, arm, object, fixed);
   out.grasp = b.grasp;
   out.kinematic = b.grasp >= 0;

@@ -100,14 +100,17 @@ class Reasoner {
   std::vector<std::vector<scene::Grasp>> grasps_;
   GeometryCache cache_;
   ReasonerStats stats_;
-  // One removal-depth search: its world and the depths found so far.
+  // One removal-depth search: its world, the objects that may not be removed on the way (the one asked
+  // about), and which (object, k) are known removable within k removals.
   struct DepthSearch {
     WorldView world;
-    std::map<int, int> memo;
-    std::set<int> open;
+    std::set<int> excluded;
+    std::map<std::pair<int, int>, bool> within;
   };
   DepthSearch depth_search(const WorldView& w) const;
   int depth(DepthSearch& ds, int object, const std::set<int>& fixed);
+  // Can `object` be taken after at most k removals (some grasp's blockers each removable within k - 1)?
+  bool removable_within(DepthSearch& ds, int object, int k, const std::set<int>& fixed);
   // The blocked grasp of `object` (arm, grasp, blockers) whose blockers' deepest removal depth is least.
   struct Blocked {
     int depth = kUnremovable;

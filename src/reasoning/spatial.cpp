@@ -1,14 +1,21 @@
 #include "reasoning/spatial.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/random.h"
 
 namespace htamp::reasoning {
+namespace {
+
+double bounding_radius(const scene::UprightSolid& s) { return s.disc ? s.radius : s.half.norm(); }
+
+}  // namespace
 
 PlacementResult sample_placement(const scene::MovableObject& object, const scene::Pose& current,
                                  const PlacementRequest& r) {
   PlacementResult out;
+  double best = -1e9;
   scene::SeededRandom rng(r.seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull);
   scene::Pose rect = scene::Pose::Identity();
   rect.translation() = Eigen::Vector3d(r.center.x(), r.center.y(), r.surface_z);
@@ -53,11 +60,23 @@ PlacementResult sample_placement(const scene::MovableObject& object, const scene
       }
       if (!clear) continue;
     }
-    out.ok = true;
-    out.pose = p;
-    out.colliders.clear();
-    return out;
+    if (!r.most_clearance) {
+      out.ok = true;
+      out.pose = p;
+      out.colliders.clear();
+      return out;
+    }
+    double clearance = 1e9;
+    for (const Occupant& o : r.occupied)
+      clearance = std::min(clearance, (o.solid.center - s.center).norm() - bounding_radius(o.solid) - bounding_radius(s));
+    if (clearance > best) {
+      best = clearance;
+      out.ok = true;
+      out.pose = p;
+      if (best >= r.enough_clearance) break;
+    }
   }
+  if (out.ok) out.colliders.clear();
   return out;
 }
 

@@ -41,6 +41,11 @@ struct PlacementRequest {
   std::optional<Eigen::Vector2d> hand_from;
   double hand_radius = 0.04;
   std::vector<double> hand_stations = {0.06, 0.10, 0.14};
+  // Keep the clear sample farthest from the occupants (centre distance less both bounding radii), not the
+  // first, stopping at one with enough_clearance: places with room left for the objects still to come,
+  // without driving every object to the region's far corners.
+  bool most_clearance = false;
+  double enough_clearance = 0.06;  // m
 };
 
 struct PlacementResult {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include "geometry/model_paths.h"
 #include "reasoning/reasoner.h"
@@ -73,14 +74,20 @@ TEST(Reachability, SameQueryIsAnsweredFromTheCache) {
   EXPECT_GT(r.cache().hits, 0);
 }
 
+// A placement request over a rectangle of `size` centred on the region, on its surface.
+PlacementRequest request_over(const scene::Region& region, const Eigen::Vector2d& size) {
+  PlacementRequest req;
+  req.center = region.pose.translation().head<2>();
+  req.size = size;
+  req.surface_z = region.pose.translation().z();
+  return req;
+}
+
 TEST(Spatial, PlacementAvoidsOccupantsAndNamesThem) {
   const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
   const scene::MovableObject& a = *s.problem.find_movable("a");
   const scene::Region& goal = *s.problem.find_region("goal");
-  PlacementRequest req;
-  req.center = goal.pose.translation().head<2>();
-  req.size = goal.size;
-  req.surface_z = goal.pose.translation().z();
+  PlacementRequest req = request_over(goal, goal.size);
   req.gap = 0.01;
   req.seed = 3;
   const PlacementResult free = sample_placement(a, a.pose, req);
@@ -96,6 +103,39 @@ TEST(Spatial, PlacementAvoidsOccupantsAndNamesThem) {
   const PlacementResult blocked = sample_placement(a, a.pose, req);
   EXPECT_FALSE(blocked.ok);
   EXPECT_EQ(blocked.colliders.count("slab"), 1u);
+}
+
+TEST(Spatial, MostClearanceKeepsTheRoomiestClearSample) {
+  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const scene::MovableObject& a = *s.problem.find_movable("a");
+  const scene::Region& goal = *s.problem.find_region("goal");
+  PlacementRequest req = request_over(goal, Eigen::Vector2d(0.3, 0.3));
+  req.gap = 0.005;
+  req.samples = 40;
+  scene::MovableObject peg;
+  peg.name = "peg";
+  peg.size = Eigen::Vector3d(0.03, 0.03, 0.05);
+  peg.pose = goal.pose;
+  peg.pose.translation().z() += 0.025;
+  req.occupied.push_back({"peg", scene::solid_of(peg)});  // in the middle of the region
+  auto distance = [&](const PlacementResult& p) {
+    return (p.pose.translation().head<2>() - peg.pose.translation().head<2>()).norm();
+  };
+  int farther = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    req.seed = seed;
+    req.most_clearance = false;
+    const PlacementResult first = sample_placement(a, a.pose, req);
+    req.most_clearance = true;
+    req.enough_clearance = 1.0;  // never enough: the best of all samples
+    const PlacementResult best = sample_placement(a, a.pose, req);
+    ASSERT_TRUE(first.ok && best.ok);
+    EXPECT_GE(distance(best), distance(first) - 1e-12);
+    farther += distance(best) > distance(first) + 1e-3;
+    req.enough_clearance = 0.0;  // any clear sample is enough: the first one
+    EXPECT_TRUE(sample_placement(a, a.pose, req).pose.isApprox(first.pose));
+  }
+  EXPECT_GT(farther, 5);
 }
 
 TEST(Manipulation, TransferGraspWorksAtPickAndPlace) {
@@ -143,6 +183,58 @@ TEST(Reachability, PickAnswersDependOnlyOnObjectsNearTheGrasp) {
   EXPECT_EQ(r.cache().misses, misses + 1);
   EXPECT_EQ(r.stats().pick_skeletons, skeletons);
   EXPECT_EQ(without.contacts.movable.count(gone), 0u);
+}
+
+// The removal depth is the least fixpoint of depth(o) = min over (arm, grasp) of 1 + the deepest blocker
+// (0 for a free grasp): checked against a plain fixpoint iteration over every object's pick answers, on a
+// dense scene where blockers block each other in cycles.
+TEST(Reachability, RemovalDepthIsTheFixpointOverEveryGrasp) {
+  const scene::ClutterScene cs = clutter(40, 1);  // a depth-first search with a visited set found 2 of its objects unremovable
+  Reasoner r(cs.problem, yumi(), MotionParams{}, 1);
+  const WorldView w = initial_world(cs.problem);
+  const int red = r.object_index(cs.target);
+  const int n = static_cast<int>(w.poses.size());
+  // Every usable grasp's blockers, per object (either arm).
+  std::vector<std::vector<std::set<int>>> options(n);
+  std::vector<std::set<int>> blocked_by(n);
+  for (int o = 0; o < n; ++o)
+    for (Arm arm : {Arm::Left, Arm::Right})
+      for (int g : candidate_grasps(arm, w.poses[o], r.grasps(o), r.params().max_grasps)) {
+        const PickMotion& m = r.pick(w, arm, o, w.poses[o], g);
+        if (!m.kinematic || m.contacts.hard) continue;
+        std::set<int> blockers;
+        for (const std::string& b : m.contacts.movable) blockers.insert(r.object_index(b));
+        blocked_by[o].insert(blockers.begin(), blockers.end());
+        options[o].push_back(std::move(blockers));
+      }
+  bool cycle = false;
+  for (int o = 0; o < n; ++o)
+    for (int b : blocked_by[o]) cycle = cycle || (b != red && o != red && blocked_by[b].count(o));
+  std::vector<int> oracle(n, Reasoner::kUnremovable);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int o = 0; o < n; ++o) {
+      if (o == red) continue;
+      for (const std::set<int>& blockers : options[o]) {
+        int d = 0;
+        for (int b : blockers) d = std::max(d, b == red ? Reasoner::kUnremovable : oracle[b] + 1);
+        if (d <= Reasoner::kMaxDepth && d < oracle[o]) {
+          oracle[o] = d;
+          changed = true;
+        }
+      }
+    }
+  }
+  int removable = 0, deep = 0;
+  for (int o = 0; o < n; ++o) {
+    if (o == red) continue;
+    EXPECT_EQ(r.removal_depth(w, o, {red}), oracle[o]) << cs.problem.movable[o].name;
+    removable += oracle[o] < Reasoner::kUnremovable;
+    deep += oracle[o] >= 2 && oracle[o] < Reasoner::kUnremovable;
+  }
+  EXPECT_GT(removable, 0);
+  EXPECT_GT(deep, 0);  // chains, not only free objects
+  EXPECT_TRUE(cycle);  // somewhere a blocker's grasp is blocked by the object it blocks
 }
 
 TEST(Clearance, TheReasoningSceneKeepsTheRobotOffMovableObjects) {
