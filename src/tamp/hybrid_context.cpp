@@ -53,6 +53,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
     r.size = Eigen::Vector2d(params_.x_max - params_.x_min, std::abs(y1 - y0));
     r.yaw_pivot = reasoning::shoulder_xy(arm == 0 ? geometry::Arm::Left : geometry::Arm::Right);
     r.hand_from = r.yaw_pivot;
+    r.most_clearance = params_.most_clearance;
     // Around each held-goal object and along the way to it from the robot (its approach corridor).
     for (const Eigen::Vector2d& c : keep_out_)
       for (double back = 0; back <= params_.keep_out_corridor + 1e-9; back += 0.5 * params_.keep_out_radius)

@@ -28,7 +28,7 @@ struct Realized {
 };
 
 struct SlotParams {
-  double gap = 0.025;                 // placement clearance to every other object's slots (m)
+  double gap = 0.015;                 // placement clearance to every other object's slots (m)
   double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free) ...
   double keep_out_corridor = 0.25;    // ... and along -x towards the robot this far
   double x_min = 0.26, x_max = 0.58;  // away slots, world x
@@ -36,7 +36,10 @@ struct SlotParams {
   // friction grasp must not hang over it).
   double y_inner = 0.0, y_outer = 0.45;
   int samples = 40;                   // placement samples per attempt
+  bool most_clearance = true;         // away slots: the roomiest of the samples (PlacementRequest)
   int attempts = 8;                   // placement + manipulation tries (Alg. 1's Max)
+  int near_pick_attempts = 4;         // of them, with the object in the hand: within 12 cm of the pick
+  bool alternate_yaw = true;          // every other away-slot try keeps the object's yaw
 };
 
 class SlotTable {
