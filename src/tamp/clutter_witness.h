@@ -41,7 +41,7 @@ struct WitnessOptions {
   double place_x_min = 0.24, place_x_max = 0.62;
   double place_y_inner = 0.05, place_y_outer = 0.45;
   double place_gap = 0.015;      // m
-  double keep_out_radius = 0.18; // m
+  double keep_out_radius = 0.15; // m
   double keep_out_corridor = 0.22;  // m along -x from the target
   int place_samples = 40;        // placement samples per attempt
   int place_attempts = 40;       // placements tried per object and arm
