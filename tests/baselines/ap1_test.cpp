@@ -39,6 +39,7 @@ TEST(Ap1, SameSeedSamePlan) {
   const geometry::RobotModel model = robot();
   Ap1Options o;
   o.seed = 2;
+  o.timeout = 0;  // bounded by restarts and re-plans, not seconds: the same plans however slow the build
   const Ap1Result a = solve_ap1(problem, model, o);
   const Ap1Result b = solve_ap1(problem, model, o);
   ASSERT_EQ(a.status, PlannerOutcome::Status::Solved) << a.message;

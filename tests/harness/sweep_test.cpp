@@ -79,9 +79,13 @@ TEST(IsolatedRuns, ACrashIsThatRunsOutcomeAndTheSweepGoesOn) {
   const SweepResult r = sweep(three_runs({}), misbehaving([] { std::raise(SIGSEGV); }), 2);
   ASSERT_EQ(r.runs.size(), 3u);
   EXPECT_EQ(r.runs[0].physics, "crash");
-  // AddressSanitizer catches the signal, reports it and exits with 1: still a crash, without the signal.
-  EXPECT_NE(r.runs[0].message.find(kUnderAddressSanitizer ? "exited with code 1" : "SIGSEGV"), std::string::npos)
-      << r.runs[0].message;
+  // AddressSanitizer catches the signal, reports it and exits with 1 (or, with ASAN_OPTIONS=abort_on_error=1,
+  // raises SIGABRT): still a crash, without the original signal.
+  const std::string& m = r.runs[0].message;
+  if (kUnderAddressSanitizer)
+    EXPECT_TRUE(m.find("exited with code 1") != std::string::npos || m.find("SIGABRT") != std::string::npos) << m;
+  else
+    EXPECT_NE(m.find("SIGSEGV"), std::string::npos) << m;
   EXPECT_EQ(r.runs[1].physics, "success");
   EXPECT_EQ(r.runs[2].physics, "success");
 }
