@@ -11,15 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "core/sanitizer.h"
+
 namespace htamp::harness {
 
 // AddressSanitizer reserves terabytes of address space for its shadow memory: under it an address-space
-// limit (RLIMIT_AS) leaves the child unable to start, so memory limits are not applied in such builds.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kUnderAddressSanitizer = true;
-#else
-inline constexpr bool kUnderAddressSanitizer = false;
-#endif
+// limit (RLIMIT_AS) leaves the child unable to start, so memory limits are not applied in such builds
+// (kUnderAddressSanitizer, core/sanitizer.h).
 
 struct ProcessLimits {
   double wall_seconds = 0;  // the parent kills the child after this long (0: no limit)

@@ -5,15 +5,9 @@
 #include <stdexcept>
 
 #include "core/error.h"
+#include "core/sanitizer.h"
 
-#if defined(__SANITIZE_ADDRESS__)  // gcc
-#define HTAMP_RENDER_UNDER_ASAN 1
-#elif defined(__has_feature)        // clang
-#if __has_feature(address_sanitizer)
-#define HTAMP_RENDER_UNDER_ASAN 1
-#endif
-#endif
-#if defined(HTAMP_RENDER_UNDER_ASAN)
+#if defined(HTAMP_UNDER_ASAN)
 // Mesa's gallium OSMesa (Debian 12: 22.3) keeps the framebuffer that OSMesaMakeCurrent creates for each
 // buffer size and never frees it, not even in OSMesaDestroyContext; LeakSanitizer reports those few hundred
 // bytes at exit of every process that rendered. They are Mesa's own allocations (the stack ends in
