@@ -53,7 +53,8 @@ class HtampAdapter : public Planner {
     out.message = r.message;
     out.plan = r.plan;
     out.hybrid = r.hybrid;
-    out.times = {r.times.grounding + r.times.task, r.times.reasoning, r.times.motion, r.times.total};
+    out.times = {r.times.grounding + r.times.task, r.times.reasoning, r.times.motion, r.times.total,
+                 r.times.grounding, r.times.reachability, r.times.spatial, r.times.manipulation};
     out.counters = pick_place_counters(r.hybrid, std::max(0, r.trials - 1), r.motion_queries, r.evaluated,
                                        r.learned_facts);
     char line[320];

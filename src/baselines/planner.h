@@ -22,6 +22,10 @@ struct PlannerTimes {
   double reasoning = 0;  // geometric reasoning (grasps, placements, reachability)
   double motion = 0;     // motion planning (RRT-Connect queries; Ap2: the whole physics-based search)
   double total = 0;
+  // Parts where the planner reports them (HTAMP), else 0: the grounding within `task`, and reachability,
+  // spatial and manipulation reasoning within `reasoning`.
+  double grounding = 0;
+  double reachability = 0, spatial = 0, manipulation = 0;
 };
 
 struct PlannerCounters {

@@ -170,57 +170,33 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     const scene::Problem problem = make_problem(*spec.group, spec.scene_seed, robot, r.objects, out_dir);
     r.problem = problem.name;
     if (scene_ready) scene_ready(r);
-    bool solved = false;
-    std::vector<std::string> plan;  // symbolic actions
-    sim::HybridPlan hybrid;
-    sim::VerdictThresholds thresholds;
-    if (spec.planner == "htamp") {
-      tamp::HtampOptions o;
-      o.seed = spec.planner_seed;
-      o.timeout = e.timeout;
-      o.max_trials = e.trials;
-      tamp::HtampResult result = tamp::solve_htamp(problem, robot, o);
-      r.planner = tamp::status_name(result.status);
-      r.trials = result.trials;
-      r.evaluated = result.evaluated;
-      r.motion_calls = result.motion_queries;
-      r.learned_facts = result.learned_facts;
-      r.t_total = result.times.total;
-      r.t_grounding = result.times.grounding;
-      r.t_task = result.times.task;
-      r.t_reasoning = result.times.reasoning;
-      r.t_motion = result.times.motion;
-      r.t_reachability = result.times.reachability;
-      r.t_spatial = result.times.spatial;
-      r.t_manipulation = result.times.manipulation;
-      r.message = result.message;
-      solved = result.status == tamp::HtampResult::Status::Solved;
-      plan = std::move(result.plan);
-      hybrid = std::move(result.hybrid);
-    } else {
-      // A baseline through the planners' common interface: the same time split and counters.
-      baselines::PlannerSettings settings;
-      settings.seed = spec.planner_seed;
-      settings.timeout = e.timeout;
-      settings.trials = e.trials;
-      const auto planner = baselines::make_planner(spec.planner, settings);
-      if (!planner) throw InputError("unknown planner '" + spec.planner + "'");
-      baselines::PlannerOutcome result = planner->solve(problem);
-      r.planner = baselines::status_name(result.status);
-      r.trials = result.counters.replans + 1;
-      r.evaluated = std::max(0L, result.counters.heuristic_evaluations);
-      r.motion_calls = std::max(0L, result.counters.motion_planner_calls);
-      r.learned_facts = std::max(0L, result.counters.learned_facts);
-      r.t_total = result.times.total;
-      r.t_task = result.times.task;
-      r.t_reasoning = result.times.reasoning;
-      r.t_motion = result.times.motion;
-      r.message = result.message;
-      solved = result.status == baselines::PlannerOutcome::Status::Solved;
-      plan = std::move(result.plan);
-      hybrid = std::move(result.hybrid);
-      thresholds = result.thresholds;
-    }
+    // Every planner, HTAMP and the baselines, through the planners' common interface: the same time
+    // split and counters.
+    baselines::PlannerSettings settings;
+    settings.seed = spec.planner_seed;
+    settings.timeout = e.timeout;
+    settings.trials = e.trials;
+    const auto planner = baselines::make_planner(spec.planner, settings);
+    if (!planner) throw InputError("unknown planner '" + spec.planner + "'");
+    baselines::PlannerOutcome result = planner->solve(problem);
+    r.planner = baselines::status_name(result.status);
+    r.trials = result.counters.replans + 1;
+    r.evaluated = std::max(0L, result.counters.heuristic_evaluations);
+    r.motion_calls = std::max(0L, result.counters.motion_planner_calls);
+    r.learned_facts = std::max(0L, result.counters.learned_facts);
+    r.t_total = result.times.total;
+    r.t_grounding = result.times.grounding;
+    r.t_task = result.times.task - result.times.grounding;
+    r.t_reasoning = result.times.reasoning;
+    r.t_motion = result.times.motion;
+    r.t_reachability = result.times.reachability;
+    r.t_spatial = result.times.spatial;
+    r.t_manipulation = result.times.manipulation;
+    r.message = result.message;
+    const bool solved = result.status == baselines::PlannerOutcome::Status::Solved;
+    const std::vector<std::string>& plan = result.plan;  // symbolic actions
+    const sim::HybridPlan& hybrid = result.hybrid;
+    const sim::VerdictThresholds& thresholds = result.thresholds;
     if (!solved) return r;
     r.plan_length = static_cast<int>(plan.size());
     r.plan_hash = plan_hash(plan);
