@@ -13,7 +13,8 @@ target_link_libraries(fuzz_problem_yaml PRIVATE htamp_scene)
 add_executable(fuzz_plan_json plan_json_fuzz.cpp ${HTAMP_SRC}/sim/plan_json.cpp ${HTAMP_SRC}/sim/plan.cpp)
 target_link_libraries(fuzz_plan_json PRIVATE htamp_core nlohmann_json::nlohmann_json)
 
-add_executable(fuzz_experiment experiment_fuzz.cpp ${HTAMP_SRC}/harness/experiment.cpp)
+add_executable(fuzz_experiment experiment_fuzz.cpp ${HTAMP_SRC}/harness/experiment.cpp
+               ${HTAMP_SRC}/baselines/planner_names.cpp)
 target_link_libraries(fuzz_experiment PRIVATE htamp_core)
 
 set(HTAMP_FUZZ_TARGETS fuzz_pddl fuzz_problem_yaml fuzz_plan_json fuzz_experiment)

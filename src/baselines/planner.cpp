@@ -148,11 +148,6 @@ const char* status_name(PlannerOutcome::Status s) {
   return "?";
 }
 
-const std::vector<std::string>& planner_names() {
-  static const std::vector<std::string> names{"htamp", "ap1", "ap2"};
-  return names;
-}
-
 std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerSettings& settings) {
   if (name == "htamp") return std::make_unique<HtampAdapter>(settings);
   if (name == "ap1") return std::make_unique<Ap1Adapter>(settings);

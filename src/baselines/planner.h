@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "baselines/planner_names.h"
+
 #include "reasoning/reachability.h"
 #include "scene/problem.h"
 #include "sim/plan.h"
@@ -68,6 +70,5 @@ class Planner {
 
 // "htamp", "ap1" or "ap2"; nullptr for an unknown name.
 std::unique_ptr<Planner> make_planner(const std::string& name, const PlannerSettings& settings);
-const std::vector<std::string>& planner_names();
 
 }  // namespace htamp::baselines

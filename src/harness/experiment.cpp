@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "baselines/planner.h"
+#include "baselines/planner_names.h"
 #include "core/fingerprint.h"
 #include "core/file.h"
 #include "core/yaml_reader.h"
