@@ -14,10 +14,12 @@
 #include "render/frame_recorder.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
+#include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
 #include "sim/pick_place.h"
 #include "sim/rrt_free_motion.h"
 #include "sim/plan_json.h"
+#include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
 #include "sim/problem_hash.h"
 
@@ -105,6 +107,7 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
     std::string problem, plan, verdict;
     PhysicsFlags physics;
     RecordingFlags rec;
+    bool monitor = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("execute", "run a hybrid plan in MuJoCo and judge the goal by physics");
@@ -112,11 +115,16 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("plan", args->plan, "hybrid plan (JSON, docs/plan-format.md)")->required();
   args->physics.add_to(cmd);
   cmd->add_option("--verdict", args->verdict, "also write the verdict JSON to this file");
+  cmd->add_flag("--monitor", args->monitor,
+                "re-plan each pick and place from the object's pose read from the simulation (execution monitoring)");
   args->rec.add_to(cmd);
   cmd->callback([args, &ctx]() {
     const scene::Problem problem = scene::load_problem_file(args->problem);
     const sim::HybridPlan plan = sim::read_plan_file(args->plan);
-    const sim::RunOptions options = args->physics.options();
+    sim::RunOptions options = args->physics.options();
+    const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+    sim::ExecutionMonitor watch(robot, problem, plan);
+    if (args->monitor) options.execution.monitor = &watch;
     const render::RecordingOptions rec = args->rec.options(problem);
     sim::PlanRunner runner(problem, options);
     std::unique_ptr<render::FrameRecorder> recorder;
@@ -124,6 +132,7 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
     const sim::Verdict v = runner.run(plan, args->plan, recorder.get());
     if (recorder) recorder->finish();
     print_verdict(v, args->verdict);
+    if (args->monitor) std::cerr << watch.summary() << "\n";
     ctx.exit_code = v.success() ? kOk : kNegative;
   });
 }

@@ -17,11 +17,13 @@
 #include "cli/command.h"
 #include "core/error.h"
 #include "geometry/model_paths.h"
+#include "geometry/robot_model.h"
 #include "motion/ompl_logging.h"
 #include "reasoning/reasoner.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "sim/plan_json.h"
+#include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
 
 namespace htamp::cli {
@@ -29,14 +31,18 @@ namespace {
 
 // Runs the plan in MuJoCo, prints the verdict; true when it succeeds.
 bool execute_and_judge(const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& label,
-                       const sim::VerdictThresholds& thresholds, bool weld) {
+                       const sim::VerdictThresholds& thresholds, bool weld, bool monitor) {
   sim::RunOptions ro;
   ro.execution.weld_grasps = weld;
   ro.thresholds = thresholds;
   ro.trace = stderr_if_set("HTAMP_SIM_TRACE");
+  const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
+  sim::ExecutionMonitor watch(robot, problem, plan);
+  if (monitor) ro.execution.monitor = &watch;
   sim::PlanRunner runner(problem, ro);
   const sim::Verdict v = runner.run(plan, label);
   std::cout << sim::verdict_to_json(v) << "\n";
+  if (monitor) std::printf("%s\n", watch.summary().c_str());
   std::printf("physics verdict: %s\n", v.success() ? "success" : "failure");
   return v.success();
 }
@@ -129,6 +135,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     baselines::PlannerSettings settings;
     bool execute = false;
     bool weld = false;
+    bool monitor = false;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem (HTAMP or a baseline), optionally run it in MuJoCo");
@@ -146,6 +153,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--out,-o", args->out, "write the hybrid plan (JSON) here");
   cmd->add_flag("--execute", args->execute, "run the plan in MuJoCo and print the physics verdict");
   cmd->add_flag("--weld", args->weld, "with --execute: attach grasped objects by welds (diagnosis)");
+  cmd->add_flag("--monitor", args->monitor,
+                "with --execute: re-plan each pick and place from the object's pose read from the simulation");
   cmd->add_option("--clearance", args->settings.clearance, "m the hand keeps from movable objects on straight motions (default 0.004)")
       ->check(CLI::Range(0.0, 0.02));
   cmd->callback([args, &ctx] {
@@ -176,7 +185,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     if (!args->out.empty()) sim::write_plan_file(r.hybrid, args->out);
     ctx.exit_code = kOk;
     if (args->execute &&
-        !execute_and_judge(problem, r.hybrid, std::string(planner->name()) + " plan", r.thresholds, args->weld))
+        !execute_and_judge(problem, r.hybrid, std::string(planner->name()) + " plan", r.thresholds, args->weld,
+                            args->monitor))
       ctx.exit_code = kNegative;
   });
 }

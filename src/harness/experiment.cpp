@@ -72,7 +72,7 @@ ProblemGroup read_group(const YamlReader& r, const YAML::Node& n, const std::str
 const std::set<std::string>& experiment_keys() {
   static const std::set<std::string> keys{"name",      "timeout",      "trials", "planner_seeds", "planners",
                                           "execute",   "groups",       "run_limit", "memory_limit", "media",
-                                          "media_video", "settle"};
+                                          "media_video", "settle", "monitor"};
   return keys;
 }
 
@@ -189,6 +189,7 @@ Experiment load_experiment_string(const std::string& yaml, const std::string& so
     e.settle = r.number(root["settle"], "settle");
     if (e.settle < 0) r.fail(root["settle"], "settle must be >= 0 (simulated seconds)");
   }
+  if (root["monitor"]) e.monitor = r.boolean(root["monitor"], "monitor");
   if (!root["groups"]) r.fail(root, "the experiment needs groups");
   r.require_sequence(root["groups"], "groups");
   for (const auto& g : root["groups"]) {

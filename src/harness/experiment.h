@@ -10,6 +10,7 @@
 //   planners: [htamp, ap1, ap2]    # or one name (default htamp); every problem and seed by each
 //   execute: true                  # run every plan in MuJoCo: success is the physics verdict
 //   settle: 1.0                    # simulated s after the last step before the verdict
+//   monitor: true                  # also run every plan with execution monitoring (sim/execution_monitor.h)
 //   groups:
 //     - label: clutter-15
 //       clutter: {objects: 15, seeds: [1, 2, 3, 4, 5]}   # generated scenes (scene/clutter.h)
@@ -57,6 +58,7 @@ struct Experiment {
   std::vector<std::string> planners{"htamp"};  // every run is planned by each (baselines/planner.h names)
   bool execute = true;
   double settle = 1.0;                 // simulated s after the plan's last step, before the verdict
+  bool monitor = false;                // each executed plan runs a second time, monitored; success stays open-loop
   std::vector<ProblemGroup> groups;
   std::string config_as_run;           // the YAML after --set overrides, comments dropped
   std::string config_hash;             // FNV-1a of config_as_run without the media keys: which runs belong together

@@ -77,6 +77,8 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
       g.planned += r->planner == "solved";
       g.executed += r->physics != "not-run";
       g.successes += r->success;
+      g.monitored += r->monitored_physics != "not-run";
+      g.monitored_successes += r->monitored_success;
       totals.push_back(r->t_total);
       g.mean_total += r->t_total;
       g.mean_task += r->t_task;
@@ -182,6 +184,21 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
          << fmt("%.0f", paper.success) << " % over " << paper.runs << " runs (no planning time given).\n";
     md << "\n";
   }
+  if (std::any_of(groups.begin(), groups.end(), [](const GroupSummary& g) { return g.monitored > 0; })) {
+    md << "## Open loop and monitored\n\n"
+       << "The same plans run twice: open loop (the plan as written; the success rates above) and with execution\n"
+       << "monitoring (each pick and place re-planned from the object's pose read from the simulation,\n"
+       << "src/sim/execution_monitor.h).\n\n"
+       << "| problem | runs | open loop | monitored |\n"
+       << "|---|---|---|---|\n";
+    for (const GroupSummary& g : groups) {
+      if (g.monitored == 0) continue;
+      md << "| " << g.label << " | " << g.runs << " | " << g.successes << "/" << g.runs << " | " << g.monitored_successes
+         << "/" << g.runs << (g.monitored < g.runs ? " (" + std::to_string(g.runs - g.monitored) + " not executed)" : "")
+         << " |\n";
+    }
+    md << "\n";
+  }
   bool deterministic = std::all_of(groups.begin(), groups.end(), [](const GroupSummary& g) { return g.deterministic; });
   int repeated = std::accumulate(groups.begin(), groups.end(), 0,
                                  [](int n, const GroupSummary& g) { return n + g.repeated_pairs; });
@@ -207,6 +224,7 @@ std::string summary_json(const std::vector<RunRecord>& runs, const std::string& 
                      {"t_total", totals},         {"mean_task", g.mean_task},     {"mean_reasoning", g.mean_reasoning},
                      {"mean_motion", g.mean_motion}, {"mean_reachability", g.mean_reachability},
                      {"mean_spatial", g.mean_spatial}, {"mean_manipulation", g.mean_manipulation}};
+    if (g.monitored > 0) j["monitored"] = {{"runs", g.monitored}, {"successes", g.monitored_successes}};
     if (auto p = paper_clutter_row(g.objects))
       j["paper"] = {{"success_htamp", p->success_htamp / 100}, {"success_ap1", p->success_ap1 / 100},
                     {"success_ap2", p->success_ap2 / 100},     {"time_htamp", p->time_htamp},

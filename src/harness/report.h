@@ -19,6 +19,8 @@ struct GroupSummary {
   int planned = 0;              // the planner returned a plan
   int executed = 0;             // ... that ran in MuJoCo
   int successes = 0;            // RunRecord::success
+  int monitored = 0;            // runs also executed with execution monitoring
+  int monitored_successes = 0;  // ... where that run succeeded
   double success_rate = 0;      // successes / runs
   // Planning time over all runs (a failed run counts with the time it took), s.
   double mean_total = 0, median_total = 0, max_total = 0;

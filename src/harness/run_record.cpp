@@ -49,6 +49,8 @@ const std::vector<RunField>& run_fields() {
       {"motion_calls", &R::motion_calls, false},
       {"learned_facts", &R::learned_facts, false},
       {"planner_name", &R::planner_name, false},
+      {"monitored_physics", &R::monitored_physics, false},
+      {"monitored_success", &R::monitored_success, false},
   };
   return fields;
 }
@@ -149,6 +151,7 @@ std::string run_json_line(const RunRecord& r) {
   for (const RunField& f : run_fields()) run[f.name] = json_of(r, f);
   nlohmann::json line{{"run", run}};
   line["verdict"] = r.verdict_json.empty() ? nlohmann::json(nullptr) : nlohmann::json::parse(r.verdict_json);
+  if (!r.monitored_verdict_json.empty()) line["monitored_verdict"] = nlohmann::json::parse(r.monitored_verdict_json);
   return line.dump() + "\n";
 }
 
@@ -165,6 +168,8 @@ RunRecord run_from_json_line(const std::string& line, const std::string& source)
       throw InputError(SourceLocation{source, 0, 0}, std::string("run record field ") + f.name + ": not a valid value");
   }
   if (j.contains("verdict") && !j["verdict"].is_null()) r.verdict_json = j["verdict"].dump();
+  if (j.contains("monitored_verdict") && !j["monitored_verdict"].is_null())
+    r.monitored_verdict_json = j["monitored_verdict"].dump();
   return r;
 }
 

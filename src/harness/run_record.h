@@ -41,6 +41,11 @@ struct RunRecord {
   std::string planner_name = "htamp";  // which planner ran: "htamp", "ap1", "ap2" (baselines/planner.h)
 
   std::string verdict_json;      // the physics verdict in full (runs.jsonl only; "" when not executed)
+  // The same plan run again with execution monitoring (the experiment's `monitor` key): "success",
+  // "failure", or "not-run"; the headline `success` is the open-loop run's.
+  std::string monitored_physics = "not-run";
+  bool monitored_success = false;
+  std::string monitored_verdict_json;  // runs.jsonl only
 };
 
 // A column: its name and the member it reads and writes.

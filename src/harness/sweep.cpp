@@ -30,6 +30,7 @@
 #include "scene/problem_yaml.h"
 #include "sim/pick_place.h"
 #include "sim/plan_json.h"
+#include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
 #include "tamp/clutter_witness.h"
 #include "tamp/htamp_planner.h"
@@ -111,7 +112,8 @@ render::RecordingOptions media_options(const scene::Problem& problem, const std:
 }
 
 void execute(const Experiment& e, const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& stem,
-             const std::string& out_dir, const sim::VerdictThresholds& thresholds, RunRecord& r) {
+             const std::string& out_dir, const sim::VerdictThresholds& thresholds, const geometry::RobotModel& robot,
+             RunRecord& r) {
   const bool record_all = e.media == Media::All && !out_dir.empty();
   auto t0 = std::chrono::steady_clock::now();
   sim::RunOptions physics;
@@ -130,6 +132,17 @@ void execute(const Experiment& e, const scene::Problem& problem, const sim::Hybr
   r.first_failing_step = watch.found();
   r.verdict_json = sim::verdict_to_json(v);
   if (!v.success()) r.message = verdict_message(v);
+  if (e.monitor) {
+    // The same plan once more with execution monitoring: reported beside the open-loop verdict, not instead.
+    sim::ExecutionMonitor monitor(robot, problem, plan);
+    sim::RunOptions monitored = physics;
+    monitored.execution.monitor = &monitor;
+    sim::PlanRunner closed(problem, monitored);
+    const sim::Verdict mv = closed.run(plan, r.run_id);
+    r.monitored_physics = mv.success() ? "success" : "failure";
+    r.monitored_success = mv.success();
+    r.monitored_verdict_json = sim::verdict_to_json(mv);
+  }
   if (!v.success() && e.media == Media::Failures && !out_dir.empty()) {
     // The simulation is deterministic: running the plan again with a camera shows what the verdict judged.
     sim::PlanRunner again(problem, physics);
@@ -212,7 +225,7 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
       return r;
     }
     if (executing) executing(r);
-    execute(e, problem, hybrid, stem, out_dir, thresholds, r);
+    execute(e, problem, hybrid, stem, out_dir, thresholds, robot, r);
   } catch (const std::bad_alloc&) {
     throw;  // the run's process reports it as out of memory
   } catch (const std::exception& ex) {  // InputError and anything else: recorded, and on to the next run

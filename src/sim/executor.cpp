@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 
@@ -191,6 +192,24 @@ double Executor::lower_until_contact(int arm, int body, const ExecutionOptions& 
   return lowered;
 }
 
+ObservedState Executor::observe() const {
+  ObservedState o;
+  o.time = d_->time;
+  for (int a = 0; a < 2; ++a)
+    for (std::size_t j = 0; j < robot_.arm[a].qpos.size() && j < static_cast<std::size_t>(geometry::kArmDof); ++j)
+      o.arm[a][static_cast<int>(j)] = d_->qpos[robot_.arm[a].qpos[j]];
+  o.object_pose = [m = m_, d = d_](const std::string& name) -> std::optional<geometry::Pose> {
+    const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (!is_movable_object(m, body)) return std::nullopt;
+    const mjtNum* q = d->xquat + 4 * body;
+    geometry::Pose p = geometry::Pose::Identity();
+    p.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+    p.translation() = Eigen::Vector3d(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+    return p;
+  };
+  return o;
+}
+
 ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& options) {
   apply_initial(plan);
   ExecutionResult result;
@@ -210,8 +229,16 @@ ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& op
     }
   };
 
-  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-    const PlanStep& s = plan.steps[i];
+  // A monitor revises the steps still to come: it works on a copy, the caller's plan stays as written.
+  std::vector<PlanStep> monitored;
+  if (options.monitor) monitored = plan.steps;
+  const std::vector<PlanStep>& steps = options.monitor ? monitored : plan.steps;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (options.monitor) {
+      options.monitor->before_step(observe(), static_cast<int>(i), monitored);
+      if (monitored.size() != plan.steps.size()) throw std::logic_error("a step monitor changed the number of steps");
+    }
+    const PlanStep& s = steps[i];
     StepRecord rec;
     rec.start_time = d_->time;
     if (!s.object.empty()) result.manipulated.insert(s.object);

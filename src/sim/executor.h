@@ -6,10 +6,12 @@
 #include <mujoco/mujoco.h>
 
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "geometry/types.h"
 #include "sim/plan.h"
 #include "sim/robot_binding.h"
 
@@ -27,6 +29,23 @@ class ExecutionObserver {
   virtual void on_step_end(const mjModel*, mjData*, int /*step_index*/, const std::string& /*label*/) {}
 };
 
+// What an execution monitor reads from the simulation between steps: the arms' joint positions (chain order,
+// as geometry::ArmConfig) and where a movable object is (nullopt: no such object).
+struct ObservedState {
+  double time = 0;
+  geometry::ArmConfig arm[2] = {geometry::ArmConfig::Zero(), geometry::ArmConfig::Zero()};
+  std::function<std::optional<geometry::Pose>(const std::string& object)> object_pose;
+};
+
+// Execution monitoring: called before each plan step with the steps still to run, it may revise that step
+// and the later ones from the observed state (it changes their samples, never their number, so step indices
+// and records keep their meaning).
+class StepMonitor {
+ public:
+  virtual ~StepMonitor() = default;
+  virtual void before_step(const ObservedState& now, int step_index, std::vector<PlanStep>& steps) = 0;
+};
+
 struct ExecutionOptions {
   bool weld_grasps = false;           // attach grasped objects with welds instead of friction
   double settle_time = 1.0;           // seconds simulated after the last step, before the verdict
@@ -37,6 +56,7 @@ struct ExecutionOptions {
   double release_search = 0.01;
   double release_speed = 0.02;
   ExecutionObserver* observer = nullptr;
+  StepMonitor* monitor = nullptr;     // null: open loop, the plan as written
 };
 
 struct StepRecord {
@@ -78,6 +98,7 @@ class Executor {
   };
 
   void apply_initial(const HybridPlan& plan);
+  ObservedState observe() const;
   void physics_step(const ExecutionOptions& options, const std::vector<double>& qvel_ref);
   void set_gripper_ctrl(int arm, double opening);
   double gripper_ctrl(int arm) const;

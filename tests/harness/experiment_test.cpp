@@ -55,7 +55,17 @@ TEST(Experiment, DefaultsAndSingleSeed) {
   EXPECT_EQ(e.planner_seeds, (std::vector<uint64_t>{7}));
   EXPECT_EQ(e.groups[0].scene_seeds, (std::vector<uint64_t>{1}));
   EXPECT_TRUE(e.execute);
+  EXPECT_FALSE(e.monitor);
   EXPECT_DOUBLE_EQ(e.timeout, 60);
+}
+
+TEST(Experiment, MonitorIsABooleanThatChangesTheConfig) {
+  const std::string base = "name: x\ngroups: [{label: a, clutter: {objects: 20}}]\n";
+  const Experiment open = load_experiment_string(base, "exp.yaml");
+  const Experiment monitored = load_experiment_string(base + "monitor: true\n", "exp.yaml");
+  EXPECT_TRUE(monitored.monitor);
+  EXPECT_NE(open.config_hash, monitored.config_hash);  // --resume must not mix the two
+  EXPECT_NE(error_of(base + "monitor: often\n").find("monitor"), std::string::npos);
 }
 
 TEST(Experiment, BadInputNamesFileLineAndProblem) {

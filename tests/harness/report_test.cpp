@@ -183,5 +183,36 @@ TEST(Report, EachPlannerHasItsRowAndItsPapersTime) {
   EXPECT_NE(md.find("| 2.0x |"), std::string::npos) << md;  // 32 s / 16 s
 }
 
+// Monitored executions are counted beside the open-loop ones (the headline), in a table of their own that
+// only appears when some run was monitored; the columns survive the runs file.
+TEST(Report, MonitoredSuccessStandsBesideOpenLoop) {
+  std::vector<RunRecord> runs;
+  for (int k = 0; k < 4; ++k) {
+    RunRecord r = run("tray-shelf", 6, 0, k + 1, k == 0, 1.0);
+    r.monitored_physics = k < 3 ? "success" : "failure";
+    r.monitored_success = k < 3;
+    runs.push_back(r);
+  }
+  const std::vector<GroupSummary> g = summarize(runs);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].successes, 1);
+  EXPECT_EQ(g[0].monitored, 4);
+  EXPECT_EQ(g[0].monitored_successes, 3);
+  const std::string md = markdown_report(runs, "sweep");
+  EXPECT_NE(md.find("| tray-shelf | 4 | 1/4 | 3/4 |"), std::string::npos) << md;
+  EXPECT_EQ(markdown_report({run("tray-shelf", 6, 0, 1, true, 1.0)}, "sweep").find("monitored"), std::string::npos);
+  const std::string path = temp_path("monitored.csv");
+  {
+    std::ofstream out(path);
+    out << run_csv_header();
+    for (const RunRecord& r : runs) out << run_csv_row(r);
+  }
+  const std::vector<RunRecord> back = read_run_csv(path);
+  ASSERT_EQ(back.size(), 4u);
+  EXPECT_EQ(back[3].monitored_physics, "failure");
+  EXPECT_TRUE(back[2].monitored_success);
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace htamp::harness

@@ -90,6 +90,15 @@ TEST_F(Cli, WaitingPlanMeetsAGoalThatAlreadyHoldsAndRecordsFrames) {
   EXPECT_TRUE(fs::exists(sheet));
 }
 
+// A plan without a pick or place: the monitor has nothing to watch and says so; the verdict is unchanged.
+TEST_F(Cli, MonitoredExecutionSaysWhatItWatched) {
+  const std::string p = plan("wait.json", hash_, R"j({"type": "wait", "duration": 0.2, "action": "(wait)"})j");
+  const Outcome o = run_htamp("execute " + kProblem + " " + p + " --settle 0.2 --monitor");
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("monitor: nothing corrected (the plan has no pick or place to watch)"), std::string::npos)
+      << o.output;
+}
+
 TEST_F(Cli, RenderWritesTheInitialScene) {
   const std::string png = (dir_ / "scene.png").string();
   const Outcome o = run_htamp("render " + kProblem + " -o " + png + " --width 320 --height 240 --camera top");
