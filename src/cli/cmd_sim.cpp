@@ -123,7 +123,9 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
     const sim::HybridPlan plan = sim::read_plan_file(args->plan);
     sim::RunOptions options = args->physics.options();
     const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-    sim::ExecutionMonitor watch(robot, problem, plan);
+    sim::MonitorOptions mo;
+    mo.log = options.trace;
+    sim::ExecutionMonitor watch(robot, problem, plan, mo);
     if (args->monitor) options.execution.monitor = &watch;
     const render::RecordingOptions rec = args->rec.options(problem);
     sim::PlanRunner runner(problem, options);

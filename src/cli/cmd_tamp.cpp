@@ -37,7 +37,9 @@ bool execute_and_judge(const scene::Problem& problem, const sim::HybridPlan& pla
   ro.thresholds = thresholds;
   ro.trace = stderr_if_set("HTAMP_SIM_TRACE");
   const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-  sim::ExecutionMonitor watch(robot, problem, plan);
+  sim::MonitorOptions mo;
+  mo.log = ro.trace;
+  sim::ExecutionMonitor watch(robot, problem, plan, mo);
   if (monitor) ro.execution.monitor = &watch;
   sim::PlanRunner runner(problem, ro);
   const sim::Verdict v = runner.run(plan, label);

@@ -60,6 +60,7 @@ MotionPlan ArmMotionPlanner::plan(const MotionQuery& query) {
   const geometry::ArmChain& chain = world_->model().arm(query.arm);
   ArmStateChecker states(*world_, query.arm, options_.clearance);
   states.relax_clearance_near(query.start, query.goal, options_.clearance_relax_radius);
+  if (options_.max_held_tilt >= 0) states.limit_held_tilt(options_.max_held_tilt, query.start, query.goal);
   const geometry::ArmKinematics kin(world_->model(), query.arm);
   EdgeChecker edges(states, kin, options_.resolution);
   auto finish_stats = [&] {

@@ -22,6 +22,10 @@ struct MotionPlannerOptions {
   // asked is at most 90% of the endpoint's own, so endpoints closer than this to something remain usable.
   double clearance = 0.003;          // m
   double clearance_relax_radius = 0.05;
+  // A held part stays within this tilt (rad) of upright along the path (or within its tilt at an endpoint,
+  // if larger): RRT-Connect's joint-space paths otherwise turn carried parts over, and a part turned
+  // through 90 deg or more slides millimetres in a friction grasp. Negative: no limit.
+  double max_held_tilt = 0.5;  // about 29 deg
   double range = 0.5;         // rad, longest RRT-Connect extension (joint-space Euclidean)
   bool shortcut = true;
   int shortcut_attempts = 60;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <vector>
 
 #include "collision/collision_world.h"
 
@@ -23,12 +24,16 @@ class ArmStateChecker {
   // (or b) itself has: so that endpoints that are collision-free but closer than the clearance to something
   // (a pre-grasp next to its object) can still be left and reached, without giving up the margin elsewhere.
   void relax_clearance_near(const ArmConfig& a, const ArmConfig& b, double radius);
+  // What the arm holds keeps its vertical axis within this angle (rad) of the world's vertical, or within
+  // the tilt it has at a or at b if that is larger: a part carried upside down slips in a friction grasp.
+  void limit_held_tilt(double max_tilt, const ArmConfig& a, const ArmConfig& b);
 
   Arm arm() const { return arm_; }
   long checks() const { return checks_; }
   // Collisions found, per object (movable and obstacles), and against the robot itself.
   const std::map<collision::ObjectId, int>& object_hits() const { return object_hits_; }
   int robot_hits() const { return robot_hits_; }
+  long tilt_rejections() const { return tilt_rejections_; }
 
  private:
   collision::CollisionWorld* world_;
@@ -39,6 +44,10 @@ class ArmStateChecker {
   ArmConfig relaxed_[2];
   double relaxed_clearance_[2] = {0, 0};
   double relax_radius_ = -1;
+  double max_held_tilt_ = -1;  // < 0: no limit
+  std::vector<collision::ObjectId> held_;  // what the arm holds (read once: checks must not allocate)
+  long tilt_rejections_ = 0;
+  double held_tilt() const;    // the largest tilt of what the arm holds at the world's current state
   long checks_ = 0;
   std::map<collision::ObjectId, int> object_hits_;
   int robot_hits_ = 0;

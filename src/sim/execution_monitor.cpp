@@ -208,6 +208,9 @@ void ExecutionMonitor::before_step(const ObservedState& now, int index, std::vec
       m.applied = true;
     }
   }
+  if (options_.log)
+    std::fprintf(options_.log, "monitor: step %d, %s %s: error %.2f mm, %.2f deg: %s\n", index, e.place ? "place" : "pick",
+                 e.object.c_str(), 1000 * m.shift, m.turn * 180 / M_PI, m.applied ? "re-planned" : m.refused.c_str());
   corrections_.push_back(m);
 }
 

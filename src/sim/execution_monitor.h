@@ -8,6 +8,7 @@
 // released it (or its start), its planned pose in the hand is the one the grasp closed on.
 #pragma once
 
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@ struct MonitorOptions {
   double max_joint_change = 0.3;    // rad between a planned row and its re-planned one (beyond: IK flipped)
   double retarget_speed = 0.5;      // rad/s of the fastest joint on the moves into and out of a correction
   double min_retarget_time = 0.2;   // s, shortest such move
+  std::FILE* log = nullptr;         // one line per measurement (null: silent)
 };
 
 // One measurement and what came of it.

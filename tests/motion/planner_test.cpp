@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "geometry/ik.h"
 #include "motion/trajectory.h"
 #include "motion_fixture.h"
 
@@ -180,6 +181,73 @@ TEST_F(PlannerTest, EnclosedHeldObjectFailsWithinItsBudget) {
   EXPECT_EQ(again.stats.iterations, first.stats.iterations);
   EXPECT_EQ(again.stats.tree_states, first.stats.tree_states);
   EXPECT_EQ(again.stats.state_checks, first.stats.state_checks);
+}
+
+// The largest tilt from upright of the held object along a path, sampled at 0.01 rad (max-norm) per step.
+double max_held_tilt(CollisionWorld& w, Arm arm, collision::ObjectId held, const std::vector<ArmConfig>& path) {
+  double worst = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(std::ceil((path[i + 1] - path[i]).cwiseAbs().maxCoeff() / 0.01)));
+    for (int k = 0; k <= n; ++k) {
+      w.set_arm(arm, path[i] + (path[i + 1] - path[i]) * (static_cast<double>(k) / n));
+      worst = std::max(worst, std::acos(std::clamp(w.object_pose(held).linear()(2, 2), -1.0, 1.0)));
+    }
+  }
+  return worst;
+}
+
+// Two IK solutions of one hand pose, far apart along the arm's redundancy: the straight joint-space line
+// between them turns the hand, and a held part with it, although both ends hold it upright. With the
+// default limit the planned path keeps the part within it; without a limit the straight line is taken.
+TEST_F(PlannerTest, AHeldPartStaysUprightAlongThePath) {
+  CollisionWorld w = make_world();
+  const Arm arm = Arm::Left;
+  const geometry::ArmKinematics kin(*model_, arm);
+  const geometry::IkSolver ik(*model_, arm);
+  const ArmConfig home = collision::yumi_home_state().q(arm);
+  Pose upright = kin.tcp(home);
+  upright.linear().setIdentity();
+  const collision::ObjectId held = w.add_object(
+      "part", collision::ObjectKind::Movable, {geometry::PlacedShape{Shape{Shape::Kind::Box, {0.02, 0.02, 0.02}}, Pose::Identity()}},
+      upright);
+  w.attach(held, arm);
+  geometry::IkRequest r;
+  r.target = kin.tcp(home);
+  r.preferred = home;
+  r.max_solutions = 8;
+  r.max_attempts = 200;
+  r.seed = 3;
+  r.accept = [&](const ArmConfig& q) {
+    w.set_arm(arm, q);
+    return !w.check_arm(arm).collision;
+  };
+  const geometry::IkResult solutions = ik.solve(r);
+  ASSERT_GE(solutions.solutions.size(), 2u);
+  // The pair whose straight line tilts the part the most.
+  ArmConfig a = home, b = home;
+  double straight = 0;
+  for (const ArmConfig& p : solutions.solutions)
+    for (const ArmConfig& q : solutions.solutions) {
+      const double t = max_held_tilt(w, arm, held, {p, q});
+      if (t > straight) straight = t, a = p, b = q;
+    }
+  ASSERT_GT(straight, 0.8) << "the test needs two solutions whose straight line tilts the part";
+
+  MotionQuery q;
+  q.arm = arm;
+  q.start = a;
+  q.goal = b;
+  q.seed = 2;
+  q.iteration_budget = 20000;
+  q.time_budget = 30;
+  const MotionPlan limited = ArmMotionPlanner(w).plan(q);
+  ASSERT_TRUE(limited.ok()) << limited.message;
+  EXPECT_LE(max_held_tilt(w, arm, held, limited.path), MotionPlannerOptions{}.max_held_tilt + 0.02);
+  MotionPlannerOptions free;
+  free.max_held_tilt = -1;
+  const MotionPlan unlimited = ArmMotionPlanner(w, free).plan(q);
+  ASSERT_TRUE(unlimited.ok()) << unlimited.message;
+  EXPECT_GT(max_held_tilt(w, arm, held, unlimited.path), 0.8);
 }
 
 TEST_F(PlannerTest, PlannedTrajectoryRespectsTheModelsLimits) {
