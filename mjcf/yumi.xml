@@ -33,10 +33,8 @@
 -->
 <mujoco model="yumi">
   <compiler angle="radian" autolimits="true"/>
-  <!-- elliptic cone + impratio 10: friction grasps slip ~1 mm instead of ~14 mm (shared/notes/deps.md);
-       noslip_iterations 5: the soft contacts' creep under a steady load goes too (a 0.15 kg box held by a
-       side grasp crept 2.4 mm in 20 s without it, 0.1 mm with it) -->
-  <option timestep="0.002" gravity="0 0 -9.81" cone="elliptic" impratio="10" noslip_iterations="5"/>
+  <!-- elliptic cone + impratio 10: friction grasps slip ~1 mm instead of ~14 mm (shared/notes/deps.md) -->
+  <option timestep="0.002" gravity="0 0 -9.81" cone="elliptic" impratio="10"/>
   <!-- room for a few dozen resting objects; larger values cost load time (nstack grows with njmax squared) -->
   <size njmax="1000" nconmax="300"/>
   <visual><global offwidth="1280" offheight="960"/></visual>

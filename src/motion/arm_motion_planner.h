@@ -24,8 +24,9 @@ struct MotionPlannerOptions {
   double clearance_relax_radius = 0.05;
   // A held part stays within this tilt (rad) of upright along the path (or within its tilt at an endpoint,
   // if larger): RRT-Connect's joint-space paths otherwise turn carried parts over, and a part turned
-  // through 90 deg or more slides millimetres in a friction grasp. Negative: no limit.
-  double max_held_tilt = 0.5;  // about 29 deg
+  // through 90 deg or more slides millimetres in a friction grasp. Negative (the default): no limit. With
+  // 0.5 rad the sweeps measured no gain open loop (results/htamp/tray_shelf/README.md), so it is off.
+  double max_held_tilt = -1;
   double range = 0.5;         // rad, longest RRT-Connect extension (joint-space Euclidean)
   bool shortcut = true;
   int shortcut_attempts = 60;

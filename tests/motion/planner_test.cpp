@@ -197,8 +197,8 @@ double max_held_tilt(CollisionWorld& w, Arm arm, collision::ObjectId held, const
 }
 
 // Two IK solutions of one hand pose, far apart along the arm's redundancy: the straight joint-space line
-// between them turns the hand, and a held part with it, although both ends hold it upright. With the
-// default limit the planned path keeps the part within it; without a limit the straight line is taken.
+// between them turns the hand, and a held part with it, although both ends hold it upright. With a limit
+// the planned path keeps the part within it; without one (the default) the straight line is taken.
 TEST_F(PlannerTest, AHeldPartStaysUprightAlongThePath) {
   CollisionWorld w = make_world();
   const Arm arm = Arm::Left;
@@ -240,12 +240,12 @@ TEST_F(PlannerTest, AHeldPartStaysUprightAlongThePath) {
   q.seed = 2;
   q.iteration_budget = 20000;
   q.time_budget = 30;
-  const MotionPlan limited = ArmMotionPlanner(w).plan(q);
+  MotionPlannerOptions upright;
+  upright.max_held_tilt = 0.5;
+  const MotionPlan limited = ArmMotionPlanner(w, upright).plan(q);
   ASSERT_TRUE(limited.ok()) << limited.message;
-  EXPECT_LE(max_held_tilt(w, arm, held, limited.path), MotionPlannerOptions{}.max_held_tilt + 0.02);
-  MotionPlannerOptions free;
-  free.max_held_tilt = -1;
-  const MotionPlan unlimited = ArmMotionPlanner(w, free).plan(q);
+  EXPECT_LE(max_held_tilt(w, arm, held, limited.path), upright.max_held_tilt + 0.02);
+  const MotionPlan unlimited = ArmMotionPlanner(w).plan(q);  // the default: no limit
   ASSERT_TRUE(unlimited.ok()) << unlimited.message;
   EXPECT_GT(max_held_tilt(w, arm, held, unlimited.path), 0.8);
 }
