@@ -240,11 +240,11 @@ TEST_F(PlannerTest, AHeldPartStaysUprightAlongThePath) {
   q.seed = 2;
   q.iteration_budget = 20000;
   q.time_budget = 30;
-  MotionPlannerOptions upright;
-  upright.max_held_tilt = 0.5;
-  const MotionPlan limited = ArmMotionPlanner(w, upright).plan(q);
+  MotionPlannerOptions keep_upright;
+  keep_upright.max_held_tilt = 0.5;
+  const MotionPlan limited = ArmMotionPlanner(w, keep_upright).plan(q);
   ASSERT_TRUE(limited.ok()) << limited.message;
-  EXPECT_LE(max_held_tilt(w, arm, held, limited.path), upright.max_held_tilt + 0.02);
+  EXPECT_LE(max_held_tilt(w, arm, held, limited.path), keep_upright.max_held_tilt + 0.02);
   const MotionPlan unlimited = ArmMotionPlanner(w).plan(q);  // the default: no limit
   ASSERT_TRUE(unlimited.ok()) << unlimited.message;
   EXPECT_GT(max_held_tilt(w, arm, held, unlimited.path), 0.8);
