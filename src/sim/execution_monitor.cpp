@@ -134,12 +134,24 @@ std::string ExecutionMonitor::correct(PlanStep& step, int arm, const Pose& c, bo
   std::vector<std::vector<double>> rows;
   geometry::ArmConfig previous;
   const std::size_t n = step.positions.size();
+  for (const std::vector<double>& row : step.positions)
+    if (row.size() != geometry::kArmDof) return "not a one-arm motion";
+  // Fading out, the correction stays whole while the hand is within full_correction_distance of where
+  // the motion starts (the fingers still beside the part), then shrinks to nothing at its last row, where
+  // the next planned motion begins.
+  std::size_t whole = n;  // rows before this one keep the whole correction
+  if (fade_out) {
+    const Eigen::Vector3d from = ik.kinematics().tcp(row_config(step.positions.front(), 0)).translation();
+    whole = 0;
+    while (whole + 1 < n &&
+           (ik.kinematics().tcp(row_config(step.positions[whole], 0)).translation() - from).norm() <
+               options_.full_correction_distance)
+      ++whole;
+  }
   for (std::size_t k = 0; k < n; ++k) {
-    if (step.positions[k].size() != geometry::kArmDof) return "not a one-arm motion";
     const geometry::ArmConfig planned = row_config(step.positions[k], 0);
-    // Fading out, the correction shrinks along the motion to nothing at its end, where the next planned
-    // motion begins.
-    const double w = fade_out && n > 1 ? 1.0 - static_cast<double>(k) / static_cast<double>(n - 1) : 1.0;
+    const double w =
+        k < whole ? 1.0 : 1.0 - static_cast<double>(k - whole + 1) / static_cast<double>(n - whole);
     const Pose ck = Eigen::Translation3d(w * c.translation()) * Eigen::AngleAxisd(w * yaw, Eigen::Vector3d::UnitZ());
     geometry::IkRequest r;
     r.target = ck * ik.kinematics().tcp(planned);

@@ -3,7 +3,8 @@
 // that pick's approach and lift (or that place's descent and retreat) are re-planned by IK so that the hand
 // meets the object where it is (or sets it down where the plan put it). Only those two steps change: before
 // the approach (descent) the hand moves the few millimetres in joint space at the pre-grasp (pre-place)
-// height, and along the lift (retreat) the correction fades out to the planned motion that follows. The
+// height, and the lift (retreat) keeps the whole correction for its first 5 cm, then fades it out to the
+// planned motion that follows. The
 // plan's own poses come from its kinematics: an object's planned pose at a pick is where the plan last
 // released it (or its start), its planned pose in the hand is the one the grasp closed on.
 #pragma once
@@ -29,6 +30,8 @@ struct MonitorOptions {
   double max_joint_change = 0.3;    // rad between a planned row and its re-planned one (beyond: IK flipped)
   double retarget_speed = 0.5;      // rad/s of the fastest joint on the moves into and out of a correction
   double min_retarget_time = 0.2;   // s, shortest such move
+  // m of a lift or retreat that keep the whole correction (the fingers beside the part) before it fades
+  double full_correction_distance = 0.05;
   std::FILE* log = nullptr;         // one line per measurement (null: silent)
 };
 
