@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
@@ -14,7 +15,6 @@
 #include "render/frame_recorder.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
-#include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
 #include "sim/pick_place.h"
 #include "sim/rrt_free_motion.h"
@@ -122,11 +122,12 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
     const scene::Problem problem = scene::load_problem_file(args->problem);
     const sim::HybridPlan plan = sim::read_plan_file(args->plan);
     sim::RunOptions options = args->physics.options();
-    const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-    sim::MonitorOptions mo;
-    mo.log = options.trace;
-    sim::ExecutionMonitor watch(robot, problem, plan, mo);
-    if (args->monitor) options.execution.monitor = &watch;
+    std::optional<sim::MonitorWithModel> watch;  // the robot model is read only when monitoring
+    if (args->monitor) {
+      sim::MonitorOptions mo;
+      mo.log = options.trace;
+      options.execution.monitor = &watch.emplace(problem, plan, mo).monitor;
+    }
     const render::RecordingOptions rec = args->rec.options(problem);
     sim::PlanRunner runner(problem, options);
     std::unique_ptr<render::FrameRecorder> recorder;
@@ -134,7 +135,7 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
     const sim::Verdict v = runner.run(plan, args->plan, recorder.get());
     if (recorder) recorder->finish();
     print_verdict(v, args->verdict);
-    if (args->monitor) std::cerr << watch.summary() << "\n";
+    if (watch) std::cerr << watch->monitor.summary() << "\n";
     ctx.exit_code = v.success() ? kOk : kNegative;
   });
 }

@@ -11,13 +11,13 @@
 #include <fstream>
 #include <sstream>
 #include <iostream>
+#include <optional>
 #include <memory>
 
 #include "baselines/planner.h"
 #include "cli/command.h"
 #include "core/error.h"
 #include "geometry/model_paths.h"
-#include "geometry/robot_model.h"
 #include "motion/ompl_logging.h"
 #include "reasoning/reasoner.h"
 #include "scene/clutter.h"
@@ -36,15 +36,16 @@ bool execute_and_judge(const scene::Problem& problem, const sim::HybridPlan& pla
   ro.execution.weld_grasps = weld;
   ro.thresholds = thresholds;
   ro.trace = stderr_if_set("HTAMP_SIM_TRACE");
-  const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-  sim::MonitorOptions mo;
-  mo.log = ro.trace;
-  sim::ExecutionMonitor watch(robot, problem, plan, mo);
-  if (monitor) ro.execution.monitor = &watch;
+  std::optional<sim::MonitorWithModel> watch;  // the robot model is read only when monitoring
+  if (monitor) {
+    sim::MonitorOptions mo;
+    mo.log = ro.trace;
+    ro.execution.monitor = &watch.emplace(problem, plan, mo).monitor;
+  }
   sim::PlanRunner runner(problem, ro);
   const sim::Verdict v = runner.run(plan, label);
   std::cout << sim::verdict_to_json(v) << "\n";
-  if (monitor) std::printf("%s\n", watch.summary().c_str());
+  if (watch) std::printf("%s\n", watch->monitor.summary().c_str());
   std::printf("physics verdict: %s\n", v.success() ? "success" : "failure");
   return v.success();
 }

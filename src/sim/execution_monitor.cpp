@@ -4,9 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "geometry/model_paths.h"
 #include "sim/robot_binding.h"
 
 namespace htamp::sim {
+
+using geometry::Pose;
+
 namespace {
 
 int arm_of(PlanArm a) { return a == PlanArm::Right ? 1 : 0; }
@@ -30,23 +34,14 @@ Pose planar_correction(const Pose& from, const Pose& to, bool turns, double& yaw
 
 double tilt(const Pose& p) { return std::acos(std::clamp(p.linear()(2, 2), -1.0, 1.0)); }
 
-// Nearest step before `from` (exclusive) that is a one-arm trajectory of `arm`, or -1; stops at that arm's
-// other grasp events (a close, or an opening that releases an object).
-int trajectory_before(const std::vector<PlanStep>& steps, int from, int arm) {
-  for (int i = from - 1; i >= 0; --i) {
+// Nearest step from `from` (exclusive) in `direction` (-1: back, +1: on) that is a one-arm trajectory of
+// `arm`, or -1; stops at a two-arm trajectory and at that arm's other grasp events (a close, or an opening
+// that releases an object).
+int nearest_trajectory(const std::vector<PlanStep>& steps, int from, int arm, int direction) {
+  for (int i = from + direction; i >= 0 && i < static_cast<int>(steps.size()); i += direction) {
     const PlanStep& s = steps[i];
-    if (s.kind == StepKind::Trajectory && s.arm != PlanArm::Both && arm_of(s.arm) == arm) return i;
     if (s.kind == StepKind::Trajectory && s.arm == PlanArm::Both) return -1;
-    if (s.kind == StepKind::Gripper && arm_of(s.arm) == arm && !s.object.empty()) return -1;
-  }
-  return -1;
-}
-
-int trajectory_after(const std::vector<PlanStep>& steps, int from, int arm) {
-  for (int i = from + 1; i < static_cast<int>(steps.size()); ++i) {
-    const PlanStep& s = steps[i];
-    if (s.kind == StepKind::Trajectory && s.arm != PlanArm::Both && arm_of(s.arm) == arm) return i;
-    if (s.kind == StepKind::Trajectory && s.arm == PlanArm::Both) return -1;
+    if (s.kind == StepKind::Trajectory && arm_of(s.arm) == arm) return i;
     if (s.kind == StepKind::Gripper && arm_of(s.arm) == arm && !s.object.empty()) return -1;
   }
   return -1;
@@ -105,8 +100,8 @@ ExecutionMonitor::ExecutionMonitor(const geometry::RobotModel& robot, const scen
     if (s.command == GripperCommand::Close) {
       held[a] = {o, hand.inverse() * at[o]};
       e.planned_object = at[o];
-      e.before = trajectory_before(plan.steps, i, a);
-      e.after = trajectory_after(plan.steps, i, a);
+      e.before = nearest_trajectory(plan.steps, i, a, -1);
+      e.after = nearest_trajectory(plan.steps, i, a, +1);
       if (e.before >= 0 && !plan.steps[e.before].object.empty()) e.before = -1;  // no approach of its own
     } else {
       if (held[a].object != o) continue;
@@ -115,8 +110,8 @@ ExecutionMonitor::ExecutionMonitor(const geometry::RobotModel& robot, const scen
       e.planned_object = at[o];
       e.planned_in_hand = held[a].in_hand;
       held[a].object = -1;
-      e.before = trajectory_before(plan.steps, i, a);
-      e.after = trajectory_after(plan.steps, i, a);
+      e.before = nearest_trajectory(plan.steps, i, a, -1);
+      e.after = nearest_trajectory(plan.steps, i, a, +1);
       if (e.before >= 0 && plan.steps[e.before].object != s.object) e.before = -1;  // not its descent
     }
     if (e.before < 0 || event_at_step_[e.before] >= 0) continue;
@@ -225,6 +220,10 @@ void ExecutionMonitor::before_step(const ObservedState& now, int index, std::vec
                  e.object.c_str(), 1000 * m.shift, m.turn * 180 / M_PI, m.applied ? "re-planned" : m.refused.c_str());
   corrections_.push_back(m);
 }
+
+MonitorWithModel::MonitorWithModel(const scene::Problem& problem, const HybridPlan& plan, MonitorOptions options)
+    : robot(geometry::RobotModel::from_urdf_file(geometry::default_urdf_path())),
+      monitor(robot, problem, plan, options) {}
 
 std::string ExecutionMonitor::summary() const {
   if (!unwatched_.empty()) return "monitor: nothing corrected (" + unwatched_ + ")";

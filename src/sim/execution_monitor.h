@@ -4,9 +4,9 @@
 // meets the object where it is (or sets it down where the plan put it). Only those two steps change: before
 // the approach (descent) the hand moves the few millimetres in joint space at the pre-grasp (pre-place)
 // height, and the lift (retreat) keeps the whole correction for its first 5 cm, then fades it out to the
-// planned motion that follows. The
-// plan's own poses come from its kinematics: an object's planned pose at a pick is where the plan last
-// released it (or its start), its planned pose in the hand is the one the grasp closed on.
+// planned motion that follows. The plan's own poses come from its kinematics: an object's planned pose at
+// a pick is where the plan last released it (or its start), its planned pose in the hand is the one the
+// grasp closed on.
 #pragma once
 
 #include <cstdio>
@@ -20,8 +20,6 @@
 #include "sim/plan.h"
 
 namespace htamp::sim {
-
-using geometry::Pose;
 
 struct MonitorOptions {
   double max_shift = 0.02;          // m: an object further off its planned pose keeps the open-loop motion
@@ -67,15 +65,15 @@ class ExecutionMonitor : public StepMonitor {
     bool turns = true;            // a cylinder's turn about its axis is no error
     int before = -1;              // approach (pick) or descent (place): measured before it, re-planned
     int after = -1;               // lift (pick) or retreat (place): re-planned with it
-    Pose planned_object = Pose::Identity();   // pick: where it stands; place: where it is set down
-    Pose planned_in_hand = Pose::Identity();  // place: hand_T_object as grasped in the plan
+    geometry::Pose planned_object = geometry::Pose::Identity();   // pick: where it stands; place: where set down
+    geometry::Pose planned_in_hand = geometry::Pose::Identity();  // place: hand_T_object as grasped in the plan
   };
 
   // The rows of a one-arm trajectory moved by the world correction `c` of the hand (IK from each planned
   // row): with a move from the planned first row to the corrected one in front (`lead_in`), or with the
   // correction fading to none at the last row (`fade_out`, where the next planned motion starts). Returns
   // why not (the step unchanged) when a row has no IK near the planned one, else "".
-  std::string correct(PlanStep& step, int arm, const Pose& c, bool lead_in, bool fade_out) const;
+  std::string correct(PlanStep& step, int arm, const geometry::Pose& c, bool lead_in, bool fade_out) const;
 
   MonitorOptions options_;
   geometry::IkSolver ik_[2];
@@ -83,6 +81,14 @@ class ExecutionMonitor : public StepMonitor {
   std::vector<int> event_at_step_;  // per plan step: index into events_, or -1
   std::string unwatched_;           // why the plan has no events, if so
   std::vector<MonitorCorrection> corrections_;
+};
+
+// A monitor with the repository's robot model (geometry::default_urdf_path()), for callers that have none
+// loaded; the model lives as long as the monitor that reads it.
+struct MonitorWithModel {
+  MonitorWithModel(const scene::Problem& problem, const HybridPlan& plan, MonitorOptions options = {});
+  geometry::RobotModel robot;
+  ExecutionMonitor monitor;
 };
 
 }  // namespace htamp::sim
