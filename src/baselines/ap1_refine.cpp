@@ -1,9 +1,9 @@
 #include "baselines/ap1_refine.h"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
+#include "core/stopwatch.h"
 #include "reasoning/reasoner.h"
 #include "tamp/htamp_planner.h"
 #include "tamp/stacking_symbols.h"
@@ -17,9 +17,6 @@ namespace htamp::baselines {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
 uint64_t restart_seed(uint64_t seed, int restart) {
   uint64_t h = seed * 0xD1B54A32D192ED03ull + static_cast<uint64_t>(restart) * 0x9E3779B97F4A7C15ull + 7;
   h ^= h >> 29;
@@ -29,7 +26,7 @@ uint64_t restart_seed(uint64_t seed, int restart) {
 }  // namespace
 
 Ap1Result solve_ap1(const scene::Problem& problem, const geometry::RobotModel& robot, const Ap1Options& options) {
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   Ap1Result result;
   task::Deadline deadline(options.timeout);
 
@@ -136,7 +133,7 @@ Ap1Result solve_ap1(const scene::Problem& problem, const geometry::RobotModel& r
   }
   result.times.reasoning = reasoning_seconds;
   result.times.motion = motion_seconds;
-  result.times.total = since(t0);
+  result.times.total = watch.seconds();
   result.times.task = std::max(0.0, result.times.total - reasoning_seconds - motion_seconds);
   return result;
 }

@@ -1,6 +1,5 @@
 #include "baselines/ap2_kpiece.h"
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -14,6 +13,7 @@
 #include <ompl/control/planners/kpiece/KPIECE1.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
+#include "core/stopwatch.h"
 #include "scene/grasps.h"
 #include "scene/random.h"
 #include "sim/executor.h"
@@ -364,7 +364,7 @@ std::string grasp_target(const scene::Problem& problem, std::string& why) {
 }
 
 Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in) {
-  const auto t_start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   Ap2Result result;
   const std::string target = grasp_target(problem, result.message);
   if (target.empty()) {
@@ -423,7 +423,7 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
   bool timed_out = false;
   const ob::PlannerTerminationCondition ptc([&] {
     if (search.spent() >= options.max_propagations) return true;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    const double elapsed = watch.seconds();
     timed_out = options.timeout > 0 && elapsed > options.timeout;
     return timed_out;
   });
@@ -483,7 +483,7 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
                                      " propagations spent without a grasp that holds";
   }
   result.propagations = search.spent() - (prop.propagations() - tree_propagations);
-  result.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  result.planning_time = watch.seconds();
   result.propagations_per_second = result.planning_time > 0 ? result.propagations / result.planning_time : 0;
   return result;
 }

@@ -3,7 +3,6 @@
 //   htamp bench collision [--objects N] [--seed S] [--out FILE]
 //   htamp bench motion [--queries N] [--seed S] [--budget S] [--out FILE]
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -15,6 +14,7 @@
 #include "cli/command.h"
 #include "collision/collision_world.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "geometry/kinematics.h"
 #include "geometry/model_paths.h"
 #include "motion/arm_motion_planner.h"
@@ -28,9 +28,6 @@ namespace {
 using collision::CollisionWorld;
 using geometry::Arm;
 using geometry::ArmConfig;
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::string format(const char* fmt, auto... args) {
   char buf[512];
@@ -240,9 +237,9 @@ void run_bench_collision(const BenchCollisionArgs& args, CommandContext& ctx) {
 
   auto time_loop = [&](const char* label, int n, auto&& body) {
     long hits = 0;
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     for (int i = 0; i < n; ++i) hits += body(i) ? 1 : 0;
-    const double secs = seconds_since(t0);
+    const double secs = watch.seconds();
     out << format("  %-58s %9.0f /s  (%.2f us each, %d runs, %.0f%% in collision)\n", label, n / secs,
                   1e6 * secs / n, n, 100.0 * hits / n);
     return n / secs;
@@ -349,9 +346,9 @@ void run_bench_motion(const BenchMotionArgs& args, CommandContext& ctx) {
     motion::MotionPlannerOptions po;
     po.range = args.range;
     motion::ArmMotionPlanner planner(world, po);
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     const motion::MotionPlan plan = planner.plan(q);
-    const double ms = 1e3 * seconds_since(t0);
+    const double ms = 1e3 * watch.seconds();
     checks += plan.stats.state_checks;
     plan_ms.push_back(1e3 * plan.stats.planning_seconds);
     if (plan.ok()) {

@@ -1,12 +1,12 @@
 // `htamp generate clutter` (the paper's cluttered-table problems) and `htamp check PROBLEM.yaml`
 // (load, validate, print a JSON summary). Bad input throws htamp::InputError: main prints it, exit 2.
-#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
 #include "scene/clutter.h"
@@ -89,10 +89,10 @@ void register_scene_commands(CLI::App& app, CommandContext& ctx) {
     params.seed = clutter_options->seed;
     params.variant = clutter_options->variant;
     motion::quiet_ompl_logging();
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
     const tamp::WitnessedClutter w = tamp::generate_witnessed_clutter(params, model, tamp::witnessed_clutter_options());
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = watch.seconds();
     write_text(clutter_options->output, scene::write_problem_yaml(w.scene.problem));
     if (!clutter_options->witness.empty()) sim::write_plan_file(w.witness.plan, clutter_options->witness);
     if (!clutter_options->summary.empty()) write_text(clutter_options->summary, witness_summary(w, seconds).dump(2) + "\n");

@@ -1,6 +1,5 @@
 // Commands of the sim and render layers: execute a plan in physics, render a problem's scene, the scripted
 // pick-and-place demo, and their benchmarks.
-#include <chrono>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +11,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "render/frame_recorder.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
@@ -237,10 +237,10 @@ void register_pick_place(CLI::App& app, CommandContext& ctx) {
 
 // Wall-clock and process CPU time of a piece of work (CPU time is what one core spent, whatever else the
 // machine runs).
-struct Stopwatch {
-  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+struct WallAndCpu {
+  Stopwatch wall_watch;
   std::clock_t cpu0 = std::clock();
-  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); }
+  double wall() const { return wall_watch.seconds(); }
   double cpu() const { return static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC; }
 };
 
@@ -275,7 +275,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     double sim_time = 0, cpu_time = 0;
     for (int k = 0; k < pa->seeds; ++k) {
       const uint64_t seed = pa->first + k;
-      Stopwatch watch;
+      WallAndCpu watch;
       PickPlaceRun run = run_pick_place(seed, ro, robot, nullptr);
       const double cpu = watch.cpu();
       const bool ok = run.script.ok && run.verdict.success();
@@ -337,7 +337,7 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     // scene are computed every step, the executor's controller runs as in a plan.
     sim::HybridPlan still;
     still.problem = {problem.name, sim::problem_hash(problem)};
-    Stopwatch physics;
+    WallAndCpu physics;
     const sim::Verdict v = runner.run(still, "bench");
     const double phys_wall = physics.wall(), phys_cpu = physics.cpu();
 
@@ -346,11 +346,11 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     for (const char* quality : {"fast", "full"}) {
       render::OffscreenRenderer renderer(runner.model(), 640, 480, render::parse_render_quality(quality));
       renderer.render(runner.data(), cam);  // the first frame uploads the model: not counted
-      Stopwatch watch;
+      WallAndCpu watch;
       for (int i = 0; i < sa->frames; ++i) renderer.render(runner.data(), cam);
       const double wall = watch.wall();
       const std::string png = (std::filesystem::temp_directory_path() / "htamp_bench_frame.png").string();
-      Stopwatch encoding;
+      WallAndCpu encoding;
       for (int i = 0; i < sa->frames; ++i) render::write_png(renderer.render(runner.data(), cam), png);
       const double encode_wall = encoding.wall();
       std::filesystem::remove(png);

@@ -5,7 +5,6 @@
 // (and, with --execute, the goal holds in physics), 1 no plan, not applicable, or the goal failed in
 // physics, 2 bad input, 3 time-out.
 // `htamp bench pick-query`: the cost of the reasoning's pick queries on a cluttered table.
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include "baselines/planner.h"
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "geometry/model_paths.h"
 #include "motion/ompl_logging.h"
 #include "reasoning/reasoner.h"
@@ -64,7 +64,6 @@ struct BenchPickArgs {
 };
 
 void run_bench_pick_query(const BenchPickArgs& a, CommandContext& ctx) {
-  using Clock = std::chrono::steady_clock;
   scene::ClutterParams params;
   params.objects = a.objects;
   params.seed = a.seed;
@@ -79,7 +78,7 @@ void run_bench_pick_query(const BenchPickArgs& a, CommandContext& ctx) {
   };
   auto run = [&](const reasoning::WorldView& w, int skip, Pass& pass) {
     const reasoning::ReasonerStats before = reasoner.stats();
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     for (int o = 0; o < n; ++o) {
       if (o == skip) continue;
       for (geometry::Arm arm : {geometry::Arm::Left, geometry::Arm::Right})
@@ -88,7 +87,7 @@ void run_bench_pick_query(const BenchPickArgs& a, CommandContext& ctx) {
           pass.free += reasoner.pick(w, arm, o, w.poses[o], g).free() ? 1 : 0;
         }
     }
-    pass.seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    pass.seconds += watch.seconds();
     pass.computed += reasoner.stats().pick_queries - before.pick_queries;
     pass.skeletons += reasoner.stats().pick_skeletons - before.pick_skeletons;
   };

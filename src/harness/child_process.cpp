@@ -31,7 +31,8 @@ ChildProcess::ChildProcess(const std::function<void(int fd)>& work, const Proces
   int p[2];
   if (::pipe(p) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   const pid_t parent = ::getpid();
-  start_ = limit_start_ = std::chrono::steady_clock::now();
+  since_start_.restart();
+  since_limit_.restart();
   pid_ = ::fork();
   if (pid_ < 0) {
     ::close(p[0]);
@@ -102,17 +103,17 @@ bool ChildProcess::read_lines(std::vector<std::string>& lines) {
 }
 
 double ChildProcess::elapsed() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return since_start_.seconds();
 }
 
 void ChildProcess::restart_limit() {
-  limit_start_ = std::chrono::steady_clock::now();
+  since_limit_.restart();
   restarted_ = true;
 }
 
 bool ChildProcess::over_limit() const {
   const double limit = restarted_ || first_limit_ <= 0 ? limits_.wall_seconds : first_limit_;
-  return limit > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - limit_start_).count() > limit;
+  return limit > 0 && since_limit_.seconds() > limit;
 }
 
 void ChildProcess::kill(bool at_limit) {

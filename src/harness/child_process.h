@@ -6,12 +6,12 @@
 
 #include <sys/types.h>
 
-#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "core/sanitizer.h"
+#include "core/stopwatch.h"
 
 namespace htamp::harness {
 
@@ -66,7 +66,7 @@ class ChildProcess {
   pid_t pid_ = -1;
   int fd_ = -1;
   ProcessLimits limits_;
-  std::chrono::steady_clock::time_point start_, limit_start_;
+  Stopwatch since_start_, since_limit_;
   double first_limit_ = 0;
   bool restarted_ = false;
   std::string partial_;

@@ -6,7 +6,7 @@
 namespace htamp::harness {
 
 SweepProgress::SweepProgress(std::ostream* out, bool terminal, int total)
-    : out_(out), terminal_(terminal), total_(total), start_(std::chrono::steady_clock::now()) {}
+    : out_(out), terminal_(terminal), total_(total) {}
 
 std::string SweepProgress::clock(double s) {
   char buf[32];
@@ -18,7 +18,7 @@ std::string SweepProgress::clock(double s) {
 }
 
 std::string SweepProgress::status() const {
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = watch_.seconds();
   char head[160];
   std::snprintf(head, sizeof head, "[%d/%d] ok %d, failed %d, elapsed %s", finished_, total_, ok_, finished_ - ok_,
                 clock(elapsed).c_str());

@@ -2,10 +2,10 @@
 // line updated in place; in a log one plain line per finished run. Heartbeats say what a long run is doing.
 #pragma once
 
-#include <chrono>
 #include <iosfwd>
 #include <string>
 
+#include "core/stopwatch.h"
 #include "harness/run_record.h"
 
 namespace htamp::harness {
@@ -31,7 +31,7 @@ class SweepProgress {
   bool terminal_;
   int total_, finished_ = 0, ok_ = 0;
   std::string last_;
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch watch_;
 };
 
 }  // namespace htamp::harness

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +18,7 @@
 #include "baselines/planner.h"
 #include "core/error.h"
 #include "core/file.h"
+#include "core/stopwatch.h"
 #include "harness/child_process.h"
 #include "harness/first_failing_step.h"
 #include "harness/manifest.h"
@@ -115,7 +115,7 @@ void execute(const Experiment& e, const scene::Problem& problem, const sim::Hybr
              const std::string& out_dir, const sim::VerdictThresholds& thresholds, const geometry::RobotModel& robot,
              RunRecord& r) {
   const bool record_all = e.media == Media::All && !out_dir.empty();
-  auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch execution;
   sim::RunOptions physics;
   physics.execution.settle_time = e.settle;
   physics.thresholds = thresholds;
@@ -125,7 +125,7 @@ void execute(const Experiment& e, const scene::Problem& problem, const sim::Hybr
   FirstFailingStep watch(plan, problem, runner.scene().index, physics.thresholds, recorder.get());
   const sim::Verdict v = runner.run(plan, r.run_id, &watch);
   if (recorder) recorder->finish();
-  r.t_execute = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.t_execute = execution.seconds();
   r.sim_time = v.sim_time;
   r.physics = v.success() ? "success" : "failure";
   r.success = v.success();

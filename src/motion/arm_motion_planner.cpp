@@ -1,11 +1,11 @@
 #include "motion/arm_motion_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
 #include <ompl/base/SpaceInformation.h>
 
+#include "core/stopwatch.h"
 #include "motion/ompl_arm_adapters.h"
 #include "motion/rrt_connect.h"
 #include "motion/shortcut.h"
@@ -15,10 +15,6 @@ namespace htamp::motion {
 namespace ob = ompl::base;
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::vector<double> to_vector(const ArmConfig& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
 
@@ -90,7 +86,7 @@ MotionPlan ArmMotionPlanner::plan(const MotionQuery& query) {
     return out;
   }
 
-  const auto t_plan = std::chrono::steady_clock::now();
+  const Stopwatch planning;
   if (edges.valid(query.start, query.goal)) {  // the straight segment needs no search
     out.raw_path = {query.start, query.goal};
   } else {
@@ -101,13 +97,13 @@ MotionPlan ArmMotionPlanner::plan(const MotionQuery& query) {
     RrtConnectParams params;
     params.seed = query.seed;
     params.max_iterations = query.iteration_budget;
-    params.time_budget = std::max(0.0, query.time_budget - seconds_since(t_plan));
+    params.time_budget = std::max(0.0, query.time_budget - planning.seconds());
     params.range = options_.range;
     const RrtConnectResult r = plan_rrt_connect(si, to_vector(query.start), to_vector(query.goal), params);
     out.stats.tree_states = r.tree_states;
     out.stats.iterations = r.iterations;
     if (!r.solved) {
-      out.stats.planning_seconds = seconds_since(t_plan);
+      out.stats.planning_seconds = planning.seconds();
       out.status = MotionStatus::Timeout;
       out.message = "no path found within " + std::to_string(r.iterations) + " iterations, " +
                     std::to_string(r.seconds) + " s (" + std::to_string(r.tree_states) + " tree states)";
@@ -125,9 +121,9 @@ MotionPlan ArmMotionPlanner::plan(const MotionQuery& query) {
     }
     for (const auto& v : r.path) out.raw_path.push_back(Eigen::Map<const ArmConfig>(v.data()));
   }
-  out.stats.planning_seconds = seconds_since(t_plan);
+  out.stats.planning_seconds = planning.seconds();
 
-  const auto t_short = std::chrono::steady_clock::now();
+  const Stopwatch shortcutting;
   out.path = out.raw_path;
   if (options_.shortcut) {
     ShortcutOptions so;
@@ -135,7 +131,7 @@ MotionPlan ArmMotionPlanner::plan(const MotionQuery& query) {
     so.seed = query.seed ^ 0x5ca1ab1eULL;
     out.stats.shortcuts_accepted = shortcut_path(out.path, edges, so).accepted;
   }
-  out.stats.shortcut_seconds = seconds_since(t_short);
+  out.stats.shortcut_seconds = shortcutting.seconds();
   out.stats.raw_waypoints = static_cast<int>(out.raw_path.size());
   out.stats.waypoints = static_cast<int>(out.path.size());
   out.stats.raw_length = path_length(out.raw_path);

@@ -11,6 +11,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include "core/deadline.h"
+#include "core/stopwatch.h"
 #include "motion/seeded_state_sampler.h"
 
 namespace htamp::motion {
@@ -20,7 +21,7 @@ namespace og = ompl::geometric;
 
 RrtConnectResult plan_rrt_connect(const ob::SpaceInformationPtr& si, const std::vector<double>& start,
                                   const std::vector<double>& goal, const RrtConnectParams& params) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   RrtConnectResult out;
   const ob::StateSpacePtr& space = si->getStateSpace();
   space->setStateSamplerAllocator(seeded_sampler_allocator(params.seed));
@@ -59,7 +60,7 @@ RrtConnectResult plan_rrt_connect(const ob::SpaceInformationPtr& si, const std::
   out.tree_states = data.numVertices();
   // Restore the default sampler so the space does not keep a reference to this query's generator.
   space->clearStateSamplerAllocator();
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.seconds = watch.seconds();
   return out;
 }
 

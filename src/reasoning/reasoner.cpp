@@ -1,24 +1,9 @@
 #include "reasoning/reasoner.h"
 
-#include <chrono>
-
+#include "core/stopwatch.h"
 #include "reasoning/shelf_entry.h"
 
 namespace htamp::reasoning {
-
-namespace {
-
-class Stopwatch {
- public:
-  explicit Stopwatch(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~Stopwatch() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
-}  // namespace
 
 collision::CollisionWorldOptions shrunk(double object_shrink) {
   collision::CollisionWorldOptions o;
@@ -66,7 +51,7 @@ const Answer& Reasoner::cached(std::map<QueryKey, Answer>& answers, const QueryK
     return it->second;
   }
   ++cache_.misses;
-  Stopwatch sw(stats_.seconds), part(seconds);
+  ScopedTimer sw(stats_.seconds), part(seconds);
   ++queries;
   WorldView w = w0;
   w.poses[object] = at;
@@ -83,7 +68,7 @@ const PickSkeleton& Reasoner::skeleton(Arm arm, int object, const Pose& at, int 
                     WorldView{}.query_key(object, at, arm, [](int, const Pose&) { return false; }, false)};
   auto it = skeletons_.find(sk);
   if (it != skeletons_.end()) return it->second;
-  Stopwatch sw(stats_.seconds), part(stats_.reachability_seconds);
+  ScopedTimer sw(stats_.seconds), part(stats_.reachability_seconds);
   ++stats_.pick_skeletons;
   const geometry::RobotState saved = scene_.world.robot_state();
   const Arm other = geometry::other_arm(arm);
@@ -111,7 +96,7 @@ const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, con
                     WorldView{}.query_key(object, at, arm, [](int, const Pose&) { return false; }, false)};
   auto it = place_skeletons_.find(sk);
   if (it == place_skeletons_.end()) {
-    Stopwatch sw(stats_.seconds), part(stats_.manipulation_seconds);
+    ScopedTimer sw(stats_.seconds), part(stats_.manipulation_seconds);
     ++stats_.place_skeletons;
     it = place_skeletons_.emplace(sk, place_skeleton(ik(arm), scene_, problem_.movable[object], at, grasps_[object][grasp],
                                                      params_, home_config(arm), seed_ ^ sk.seed(),
@@ -263,7 +248,7 @@ TransferChoice Reasoner::transfer(const WorldView& w, Arm arm, int object, const
 }
 
 PlacementResult Reasoner::placement(int object, const Pose& current, PlacementRequest request) {
-  Stopwatch sw(stats_.seconds), part(stats_.spatial_seconds);
+  ScopedTimer sw(stats_.seconds), part(stats_.spatial_seconds);
   ++stats_.placements;
   request.seed ^= seed_ * 0x94D049BB133111EBull;
   return sample_placement(problem_.movable[object], current, request);

@@ -1,9 +1,9 @@
 #include "task/h2_pruning.h"
 
 #include <algorithm>
-#include <chrono>
 #include <optional>
 
+#include "core/stopwatch.h"
 #include "task/mutexes.h"
 #include "task/successor.h"
 
@@ -130,11 +130,10 @@ bool ProbedH2DeadEnds::dead_end(const State& s, const std::vector<FactId>& goal,
 }
 
 H2PruningStatistics prune_by_h2(Task& task, const Deadline& deadline, const H2PruningOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   H2PruningStatistics stats;
   auto finish = [&] {
-    stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    stats.seconds = watch.seconds();
     return stats;
   };
   if (task.num_facts() == 0 || task.num_facts() > options.max_facts) return finish();

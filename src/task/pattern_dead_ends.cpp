@@ -1,11 +1,12 @@
 #include "task/pattern_dead_ends.h"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <optional>
 #include <set>
 #include <unordered_map>
+
+#include "core/stopwatch.h"
 
 namespace htamp::task {
 
@@ -100,7 +101,7 @@ enum class Outcome { NoDeadStates, DeadStates, StartDead, TooLarge };
 PatternDeadEnds::PatternDeadEnds(const Task& task, const State& start, const Deadline& deadline,
                                  const PatternDeadEndOptions& options)
     : task_(task) {
-  auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const int n = task.num_facts();
 
   // Goal objects, and for each fact the goal objects among its arguments (indices into `goal_objects`).
@@ -395,7 +396,7 @@ PatternDeadEnds::PatternDeadEnds(const Task& task, const State& start, const Dea
     level = std::move(next);
   }
   statistics_.patterns_kept = static_cast<int>(patterns_.size());
-  statistics_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  statistics_.seconds = watch.seconds();
 }
 
 bool PatternDeadEnds::recognizes(const Pattern& p, const Bits& common, const State& s) {

@@ -9,9 +9,9 @@
 // action in that state.
 #pragma once
 
-#include <chrono>
 #include <vector>
 
+#include "core/stopwatch.h"
 #include "task/state.h"
 #include "task/task.h"
 
@@ -66,15 +66,14 @@ std::vector<ActionId> plan_without_auxiliary(const Task& task, const std::vector
 // Stamps a search result with its status and the time since construction.
 class SearchClock {
  public:
-  SearchClock() : start_(std::chrono::steady_clock::now()) {}
   SearchResult finish(SearchResult& result, SearchStatus status) const {
     result.status = status;
-    result.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    result.statistics.seconds = watch_.seconds();
     return result;
   }
 
  private:
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch watch_;
 };
 
 }  // namespace htamp::task

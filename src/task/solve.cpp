@@ -1,8 +1,7 @@
 #include "task/solve.h"
 
-#include <chrono>
-
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "pddl/parser.h"
 #include "task/ff_heuristic.h"
 #include "task/grounding.h"
@@ -28,21 +27,19 @@ const char* to_string(SolveOutcome::Kind k) {
 }
 
 SolveOutcome solve_pddl(const std::string& domain_file, const std::string& problem_file, const SolveOptions& options) {
-  using Clock = std::chrono::steady_clock;
-  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  auto t0 = Clock::now();
+  const Stopwatch total;
   Deadline deadline(options.timeout_seconds);
   SolveOutcome out;
   try {
     pddl::Domain domain = pddl::read_domain_file(domain_file);
     pddl::Problem problem = pddl::read_problem_file(problem_file, domain);
-    out.parse_seconds = seconds_since(t0);
-    auto t1 = Clock::now();
+    out.parse_seconds = total.seconds();
+    const Stopwatch grounding;
     GroundingOptions g;
     g.dynamic_predicates = options.dynamic_predicates;
     g.deadline = deadline;
     Task task = ground(domain, problem, g);
-    out.ground_seconds = seconds_since(t1);
+    out.ground_seconds = grounding.seconds();
     out.facts = task.num_facts();
     out.actions = task.num_actions();
 
@@ -88,7 +85,7 @@ SolveOutcome solve_pddl(const std::string& domain_file, const std::string& probl
     out.kind = SolveOutcome::Kind::BadInput;
     out.error = e.what();
   }
-  out.total_seconds = seconds_since(t0);
+  out.total_seconds = total.seconds();
   return out;
 }
 
