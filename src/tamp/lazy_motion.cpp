@@ -144,205 +144,242 @@ bool LazyMotionValidator::held_goal(int object) const {
 LazyMotionValidator::Outcome LazyMotionValidator::realize(const Realized& r, const ActionRef& a, const std::string& label) {
   Outcome out;
   out.next = r;
+  switch (a.kind) {
+    case ActionRef::Kind::Move:
+      out.ok = realize_move(r, a, label, out);
+      break;
+    case ActionRef::Kind::Retreat:
+      out.ok = realize_retreat(r, a, label, out);
+      break;
+    case ActionRef::Kind::Pickup:
+      out.ok = realize_pickup(r, a, label, out);
+      break;
+    case ActionRef::Kind::MoveHolding:
+      out.ok = realize_move_holding(r, a, label, out);
+      break;
+    case ActionRef::Kind::PutDown:
+      out.ok = realize_put_down(r, a, label, out);
+      break;
+    case ActionRef::Kind::Other:
+      out.ok = true;
+      break;
+  }
+  return out;
+}
+
+void LazyMotionValidator::crit_or_unreach(const std::vector<std::string>& blockers, int arm, int object, int slot,
+                                          Outcome& out) const {
+  const TaskGeometry& g = ctx_.geometry;
+  for (const std::string& b : blockers) {
+    const int bo = ctx_.reasoner.object_index(b);
+    if (bo != object) out.facts.push_back(g.iscrit(bo, object, slot, arm));
+  }
+  if (out.facts.empty()) out.facts.push_back(g.unreach(arm, object, slot));
+}
+
+std::vector<int> LazyMotionValidator::move_grasp_order(const WorldView& w, const ActionRef& a, const Pose& at) {
   const TaskGeometry& g = ctx_.geometry;
   reasoning::Reasoner& rs = ctx_.reasoner;
   const Arm arm = arm_of(a.arm);
-  auto crit_or_unreach = [&](const std::vector<std::string>& blockers, int object, int slot) {
-    for (const std::string& b : blockers) {
-      const int bo = rs.object_index(b);
-      if (bo != object) out.facts.push_back(g.iscrit(bo, object, slot, a.arm));
+  // Grasps that also put the object down at one of its other sampled slots first — the heuristic's
+  // carrying grasp before the others — then the rest.
+  const bool goal_object = held_goal(a.object);
+  const int n_slots = static_cast<int>(g.symbolic().objects[a.object].slots.size());
+  auto places = [&](int gi) {
+    if (!rs.pick(w, arm, a.object, at, gi).free()) return false;
+    for (int k = 0; k < n_slots; ++k) {
+      const std::optional<Pose> p = ctx_.slots.pose(a.object, k);
+      if (k != a.to_slot && p && rs.place(w, arm, a.object, *p, gi).free()) return true;
     }
-    if (out.facts.empty()) out.facts.push_back(g.unreach(a.arm, object, slot));
+    return false;
   };
-
-  switch (a.kind) {
-    case ActionRef::Kind::Move: {
-      const std::optional<Pose> at = ctx_.slots.pose(a.object, a.to_slot);
-      if (!at) {
-        out.facts.push_back(g.unreach(a.arm, a.object, a.to_slot));
-        return out;
-      }
-      WorldView w = r.world;
-      w.poses[a.object] = *at;
-      w.present[a.object] = true;
-      // Grasps that also put the object down at one of its other sampled slots first — the heuristic's
-      // carrying grasp before the others — then the rest.
-      const bool goal_object = held_goal(a.object);
-      const int n_slots = static_cast<int>(g.symbolic().objects[a.object].slots.size());
-      auto places = [&](int gi) {
-        if (!rs.pick(w, arm, a.object, *at, gi).free()) return false;
-        for (int k = 0; k < n_slots; ++k) {
-          const std::optional<Pose> p = ctx_.slots.pose(a.object, k);
-          if (k != a.to_slot && p && rs.place(w, arm, a.object, *p, gi).free()) return true;
-        }
-        return false;
-      };
-      std::vector<int> order, later;
-      auto tg = ctx_.transfer_grasp.find({a.object, a.to_slot, a.arm});
-      const int known = tg == ctx_.transfer_grasp.end() ? -1 : tg->second;
-      if (known >= 0) (goal_object || places(known) ? order : later).push_back(known);
-      for (int gi : reasoning::candidate_grasps(arm, *at, rs.grasps(a.object), rs.params().max_grasps))
-        if (gi != known) (places(gi) ? order : later).push_back(gi);
-      if (order.empty() && !goal_object && g.symbolic().objects[a.object].slots[a.to_slot].kind != Slot::Kind::Goal) {
-        // None places where the object's slots are: a grasp that also puts it down at an away slot not
-        // sampled so far (the pick commits the grasp).
-        for (int k = 0; k < n_slots && order.empty(); ++k) {
-          if (k == a.to_slot || ctx_.slots.pose(a.object, k) ||
-              g.symbolic().objects[a.object].slots[k].kind != Slot::Kind::Away)
-            continue;
-          const int gi = sample_slot(ctx_, w, a.arm, a.object, k, *at, std::nullopt);
-          if (gi >= 0) order.push_back(gi);
-        }
-      }
-      // A grasp that places nowhere is tried only when none is known to place: once picked with it, the
-      // object could not be put down (the search would walk into a dead end).
-      if (order.empty() || goal_object) order.insert(order.end(), later.begin(), later.end());
-      int grasp = -1, tried = 0;
-      std::optional<std::vector<ArmConfig>> path;
-      std::set<std::string> blockers;
-      bool robot = false;
-      for (int gi : order) {
-        const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, gi);
-        if (!pm.kinematic || pm.contacts.hard) continue;
-        if (!pm.free()) {
-          if (tried == 0) blockers.insert(pm.contacts.movable.begin(), pm.contacts.movable.end());
-          continue;
-        }
-        if (++tried > kMoveGraspTries) break;
-        std::vector<std::string> b;
-        path = plan_free(r, a.arm, pm.pregrasp, b, robot);
-        if (path) {
-          grasp = gi;
-          break;
-        }
-        if (tried == 1) blockers = {b.begin(), b.end()};
-      }
-      if (!path) {
-        crit_or_unreach({blockers.begin(), blockers.end()}, a.object, a.to_slot);
-        return out;
-      }
-      const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, grasp);
-      const scene::Grasp& gr = rs.grasps(a.object)[grasp];
-      // The motion was planned with the fingers as at home: they open for the approach at the pre-grasp.
-      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open,
-                                  pick_opening(g.symbolic(), a.object, a.to_slot, reasoning::approach_opening(gr, rs.params())),
-                                  0.4, label, ""));
-      out.next.world.arm[a.arm] = pm.pregrasp;
-      out.next.pending_grasp[a.arm] = grasp;
-      break;
+  std::vector<int> order, later;
+  auto tg = ctx_.transfer_grasp.find({a.object, a.to_slot, a.arm});
+  const int known = tg == ctx_.transfer_grasp.end() ? -1 : tg->second;
+  if (known >= 0) (goal_object || places(known) ? order : later).push_back(known);
+  for (int gi : reasoning::candidate_grasps(arm, at, rs.grasps(a.object), rs.params().max_grasps))
+    if (gi != known) (places(gi) ? order : later).push_back(gi);
+  if (order.empty() && !goal_object && g.symbolic().objects[a.object].slots[a.to_slot].kind != Slot::Kind::Goal) {
+    // None places where the object's slots are: a grasp that also puts it down at an away slot not
+    // sampled so far (the pick commits the grasp).
+    for (int k = 0; k < n_slots && order.empty(); ++k) {
+      if (k == a.to_slot || ctx_.slots.pose(a.object, k) ||
+          g.symbolic().objects[a.object].slots[k].kind != Slot::Kind::Away)
+        continue;
+      const int gi = sample_slot(ctx_, w, a.arm, a.object, k, at, std::nullopt);
+      if (gi >= 0) order.push_back(gi);
     }
-    case ActionRef::Kind::Retreat: {
-      std::vector<std::string> blockers;
-      bool robot = false;
-      auto path = plan_free(r, a.arm, reasoning::home_config(arm), blockers, robot);
-      if (!path) return out;  // nothing to learn: the transition is forbidden
-      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
-      out.next.world.arm[a.arm] = reasoning::home_config(arm);
-      out.next.pending_grasp[a.arm] = -1;
-      break;
-    }
-    case ActionRef::Kind::Pickup: {
-      const int grasp = r.pending_grasp[a.arm];
-      const std::optional<Pose> at = ctx_.slots.pose(a.object, a.from_slot);
-      if (grasp < 0 || !at) return out;
-      WorldView w = r.world;
-      w.poses[a.object] = *at;
-      w.present[a.object] = true;
-      const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, grasp);
-      if (!pm.free()) {
-        crit_or_unreach({pm.contacts.movable.begin(), pm.contacts.movable.end()}, a.object, a.from_slot);
-        return out;
-      }
-      const std::string& name = ctx_.problem.movable[a.object].name;
-      out.steps.push_back(trajectory(a.arm, pm.approach, settings_.slow_joint_speed, label, ""));
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Close, std::nullopt, 0.6, label, name));
-      out.steps.push_back(trajectory(a.arm, pm.lift, settings_.slow_joint_speed, label, name));
-      out.next.world.arm[a.arm] = pm.lift.back();
-      out.next.world.present[a.object] = false;
-      out.next.held[a.arm] = a.object;
-      out.next.held_grasp[a.arm] = grasp;
-      out.next.pending_grasp[a.arm] = -1;
-      break;
-    }
-    case ActionRef::Kind::MoveHolding: {
-      const int grasp = r.held_grasp[a.arm];
-      if (grasp < 0 || !bottom_in_place(g.symbolic(), ctx_.slots, r.world, a.object, a.to_slot)) return out;
-      // Into a zone another object still stands in: that one is in the way (and nothing else is learned).
-      for (int o : zone_occupants(ctx_.problem, g.symbolic(), r.world, a.object, a.to_slot))
-        out.facts.push_back(g.iscrit(o, a.object, a.to_slot, a.arm));
-      if (!out.facts.empty()) return out;
-      // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled.
-      std::optional<std::vector<ArmConfig>> path;
-      const reasoning::PlaceMotion* place = nullptr;
-      std::set<std::string> blockers;
-      bool placed = true;
-      for (int attempt = 0; attempt <= kSlotResamples && !path; ++attempt) {
-        std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
-        if (!to || attempt > 0) {
-          if (sample_slot(ctx_, r.world, a.arm, a.object, a.to_slot, r.world.poses[a.object], grasp, &placed) < 0) break;
-          to = ctx_.slots.pose(a.object, a.to_slot);
-        }
-        const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
-        if (ctx_.log)
-          std::fprintf(ctx_.log, "  place attempt %d grasp %d: kinematic %d hard %d movable %zu\n", attempt, grasp,
-                       pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
-        if (!pl.free()) {
-          if (attempt == 0) blockers.insert(pl.contacts.movable.begin(), pl.contacts.movable.end());
-          continue;
-        }
-        std::vector<std::string> b;
-        bool robot = false;
-        path = plan_free(r, a.arm, pl.above, b, robot);
-        place = &pl;
-      }
-      if (!path) {
-        for (const std::string& b : blockers)
-          if (rs.object_index(b) != a.object) out.facts.push_back(g.iscrit(rs.object_index(b), a.object, a.to_slot, a.arm));
-        out.facts.push_back(placed ? g.unreach(a.arm, a.object, a.to_slot) : g.infeas(a.object, a.to_slot));
-        return out;
-      }
-      const reasoning::PlaceMotion& pl = *place;
-      const Pose to = *ctx_.slots.pose(a.object, a.to_slot);
-      const std::string& name = ctx_.problem.movable[a.object].name;
-      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, name));
-      out.steps.push_back(trajectory(a.arm, pl.descend, settings_.slow_joint_speed, label, name));
-      out.next.world.arm[a.arm] = pl.descend.back();
-      out.next.world.poses[a.object] = to;
-      break;
-    }
-    case ActionRef::Kind::PutDown: {
-      const int grasp = r.held_grasp[a.arm];
-      const std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
-      if (grasp < 0 || !to) return out;
-      const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
-      if (pl.retreat.empty()) return out;
-      const std::string& name = ctx_.problem.movable[a.object].name;
-      Realized placed = r;
-      placed.world.poses[a.object] = *to;
-      placed.world.present[a.object] = true;
-      placed.held[a.arm] = -1;
-      placed.held_grasp[a.arm] = -1;
-      placed.world.arm[a.arm] = pl.retreat.back();
-      std::vector<std::string> blockers;
-      bool robot = false;
-      auto path = plan_free(placed, a.arm, reasoning::home_config(arm), blockers, robot);
-      if (!path) return out;
-      const scene::Grasp& gr = rs.grasps(a.object)[grasp];
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::release_opening(gr, rs.params()), 0.5, label, name));
-      out.steps.push_back(trajectory(a.arm, pl.retreat, settings_.slow_joint_speed, label, ""));
-      // Home with the fingers as the motion was planned with.
-      out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, geometry::yumi::kHomeGripper, 0.3, label, ""));
-      out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
-      out.next = placed;
-      out.next.world.arm[a.arm] = reasoning::home_config(arm);
-      break;
-    }
-    case ActionRef::Kind::Other:
-      break;
   }
-  out.ok = true;
-  return out;
+  // A grasp that places nowhere is tried only when none is known to place: once picked with it, the
+  // object could not be put down (the search would walk into a dead end).
+  if (order.empty() || goal_object) order.insert(order.end(), later.begin(), later.end());
+  return order;
+}
+
+bool LazyMotionValidator::realize_move(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out) {
+  const TaskGeometry& g = ctx_.geometry;
+  reasoning::Reasoner& rs = ctx_.reasoner;
+  const Arm arm = arm_of(a.arm);
+  const std::optional<Pose> at = ctx_.slots.pose(a.object, a.to_slot);
+  if (!at) {
+    out.facts.push_back(g.unreach(a.arm, a.object, a.to_slot));
+    return false;
+  }
+  WorldView w = r.world;
+  w.poses[a.object] = *at;
+  w.present[a.object] = true;
+  const std::vector<int> order = move_grasp_order(w, a, *at);
+  int grasp = -1, tried = 0;
+  std::optional<std::vector<ArmConfig>> path;
+  std::set<std::string> blockers;
+  bool robot = false;
+  for (int gi : order) {
+    const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, gi);
+    if (!pm.kinematic || pm.contacts.hard) continue;
+    if (!pm.free()) {
+      if (tried == 0) blockers.insert(pm.contacts.movable.begin(), pm.contacts.movable.end());
+      continue;
+    }
+    if (++tried > kMoveGraspTries) break;
+    std::vector<std::string> b;
+    path = plan_free(r, a.arm, pm.pregrasp, b, robot);
+    if (path) {
+      grasp = gi;
+      break;
+    }
+    if (tried == 1) blockers = {b.begin(), b.end()};
+  }
+  if (!path) {
+    crit_or_unreach({blockers.begin(), blockers.end()}, a.arm, a.object, a.to_slot, out);
+    return false;
+  }
+  const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, grasp);
+  const scene::Grasp& gr = rs.grasps(a.object)[grasp];
+  // The motion was planned with the fingers as at home: they open for the approach at the pre-grasp.
+  out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open,
+                              pick_opening(g.symbolic(), a.object, a.to_slot, reasoning::approach_opening(gr, rs.params())),
+                              0.4, label, ""));
+  out.next.world.arm[a.arm] = pm.pregrasp;
+  out.next.pending_grasp[a.arm] = grasp;
+  return true;
+}
+
+bool LazyMotionValidator::realize_retreat(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out) {
+  const Arm arm = arm_of(a.arm);
+  std::vector<std::string> blockers;
+  bool robot = false;
+  auto path = plan_free(r, a.arm, reasoning::home_config(arm), blockers, robot);
+  if (!path) return false;  // nothing to learn: the transition is forbidden
+  out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+  out.next.world.arm[a.arm] = reasoning::home_config(arm);
+  out.next.pending_grasp[a.arm] = -1;
+  return true;
+}
+
+bool LazyMotionValidator::realize_pickup(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out) {
+  const int grasp = r.pending_grasp[a.arm];
+  const std::optional<Pose> at = ctx_.slots.pose(a.object, a.from_slot);
+  if (grasp < 0 || !at) return false;
+  WorldView w = r.world;
+  w.poses[a.object] = *at;
+  w.present[a.object] = true;
+  const reasoning::PickMotion& pm = ctx_.reasoner.pick(w, arm_of(a.arm), a.object, *at, grasp);
+  if (!pm.free()) {
+    crit_or_unreach({pm.contacts.movable.begin(), pm.contacts.movable.end()}, a.arm, a.object, a.from_slot, out);
+    return false;
+  }
+  const std::string& name = ctx_.problem.movable[a.object].name;
+  out.steps.push_back(trajectory(a.arm, pm.approach, settings_.slow_joint_speed, label, ""));
+  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Close, std::nullopt, 0.6, label, name));
+  out.steps.push_back(trajectory(a.arm, pm.lift, settings_.slow_joint_speed, label, name));
+  out.next.world.arm[a.arm] = pm.lift.back();
+  out.next.world.present[a.object] = false;
+  out.next.held[a.arm] = a.object;
+  out.next.held_grasp[a.arm] = grasp;
+  out.next.pending_grasp[a.arm] = -1;
+  return true;
+}
+
+bool LazyMotionValidator::realize_move_holding(const Realized& r, const ActionRef& a, const std::string& label,
+                                               Outcome& out) {
+  const TaskGeometry& g = ctx_.geometry;
+  reasoning::Reasoner& rs = ctx_.reasoner;
+  const Arm arm = arm_of(a.arm);
+  const int grasp = r.held_grasp[a.arm];
+  if (grasp < 0 || !bottom_in_place(g.symbolic(), ctx_.slots, r.world, a.object, a.to_slot)) return false;
+  // Into a zone another object still stands in: that one is in the way (and nothing else is learned).
+  for (int o : zone_occupants(ctx_.problem, g.symbolic(), r.world, a.object, a.to_slot))
+    out.facts.push_back(g.iscrit(o, a.object, a.to_slot, a.arm));
+  if (!out.facts.empty()) return false;
+  // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled.
+  std::optional<std::vector<ArmConfig>> path;
+  const reasoning::PlaceMotion* place = nullptr;
+  std::set<std::string> blockers;
+  bool placed = true;
+  for (int attempt = 0; attempt <= kSlotResamples && !path; ++attempt) {
+    std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
+    if (!to || attempt > 0) {
+      if (sample_slot(ctx_, r.world, a.arm, a.object, a.to_slot, r.world.poses[a.object], grasp, &placed) < 0) break;
+      to = ctx_.slots.pose(a.object, a.to_slot);
+    }
+    const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
+    if (ctx_.log)
+      std::fprintf(ctx_.log, "  place attempt %d grasp %d: kinematic %d hard %d movable %zu\n", attempt, grasp,
+                   pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
+    if (!pl.free()) {
+      if (attempt == 0) blockers.insert(pl.contacts.movable.begin(), pl.contacts.movable.end());
+      continue;
+    }
+    std::vector<std::string> b;
+    bool robot = false;
+    path = plan_free(r, a.arm, pl.above, b, robot);
+    place = &pl;
+  }
+  if (!path) {
+    for (const std::string& b : blockers)
+      if (rs.object_index(b) != a.object) out.facts.push_back(g.iscrit(rs.object_index(b), a.object, a.to_slot, a.arm));
+    out.facts.push_back(placed ? g.unreach(a.arm, a.object, a.to_slot) : g.infeas(a.object, a.to_slot));
+    return false;
+  }
+  const reasoning::PlaceMotion& pl = *place;
+  const Pose to = *ctx_.slots.pose(a.object, a.to_slot);
+  const std::string& name = ctx_.problem.movable[a.object].name;
+  out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, name));
+  out.steps.push_back(trajectory(a.arm, pl.descend, settings_.slow_joint_speed, label, name));
+  out.next.world.arm[a.arm] = pl.descend.back();
+  out.next.world.poses[a.object] = to;
+  return true;
+}
+
+bool LazyMotionValidator::realize_put_down(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out) {
+  reasoning::Reasoner& rs = ctx_.reasoner;
+  const Arm arm = arm_of(a.arm);
+  const int grasp = r.held_grasp[a.arm];
+  const std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
+  if (grasp < 0 || !to) return false;
+  const reasoning::PlaceMotion& pl = rs.place(r.world, arm, a.object, *to, grasp);
+  if (pl.retreat.empty()) return false;
+  const std::string& name = ctx_.problem.movable[a.object].name;
+  Realized placed = r;
+  placed.world.poses[a.object] = *to;
+  placed.world.present[a.object] = true;
+  placed.held[a.arm] = -1;
+  placed.held_grasp[a.arm] = -1;
+  placed.world.arm[a.arm] = pl.retreat.back();
+  std::vector<std::string> blockers;
+  bool robot = false;
+  auto path = plan_free(placed, a.arm, reasoning::home_config(arm), blockers, robot);
+  if (!path) return false;
+  const scene::Grasp& gr = rs.grasps(a.object)[grasp];
+  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::release_opening(gr, rs.params()), 0.5, label, name));
+  out.steps.push_back(trajectory(a.arm, pl.retreat, settings_.slow_joint_speed, label, ""));
+  // Home with the fingers as the motion was planned with.
+  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, geometry::yumi::kHomeGripper, 0.3, label, ""));
+  out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
+  out.next = placed;
+  out.next.world.arm[a.arm] = reasoning::home_config(arm);
+  return true;
 }
 
 task::TransitionCheck LazyMotionValidator::check(const task::State& from, task::ActionId action, const task::State& to) {

@@ -60,6 +60,17 @@ class LazyMotionValidator : public task::TransitionValidator {
     Realized next;
   };
   Outcome realize(const Realized& r, const ActionRef& a, const std::string& label);
+  // One per action kind, into `out` (which starts as r): false when refused, with what was learned in
+  // out.facts.
+  bool realize_move(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out);
+  bool realize_retreat(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out);
+  bool realize_pickup(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out);
+  bool realize_move_holding(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out);
+  bool realize_put_down(const Realized& r, const ActionRef& a, const std::string& label, Outcome& out);
+  // The grasps a Move tries at `at` in `w`, in order: those that also place the object elsewhere first.
+  std::vector<int> move_grasp_order(const WorldView& w, const ActionRef& a, const Pose& at);
+  // isCrit(b, object, slot) for each movable blocker b other than the object; UnReach if none.
+  void crit_or_unreach(const std::vector<std::string>& blockers, int arm, int object, int slot, Outcome& out) const;
   bool held_goal(int object) const;  // a (holding ?arm object) goal names it
   // RRT-Connect in the realized world; nullopt on failure with the movable blockers in `blockers`.
   std::optional<std::vector<ArmConfig>> plan_free(const Realized& r, int arm, const ArmConfig& goal,
