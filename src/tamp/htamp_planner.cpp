@@ -28,6 +28,169 @@ uint64_t trial_seed(uint64_t seed, int trial) {
   return h;
 }
 
+// The reasoner the trials share, and the totals of those retired. A reasoner's answers and pick
+// skeletons depend on the geometry and its seed (the IK postures it found) alone, not on the trial:
+// trials reuse what earlier ones computed, with the lemmas learned from it. A trial whose search failed
+// drew postures that (for all it knows) allow no plan: the next one starts from a reasoner with another
+// seed (Alg. 3's restart resamples the geometry) and its own lemmas.
+class TrialReasoners {
+ public:
+  // All must outlive this object.
+  TrialReasoners(const scene::Problem& problem, const geometry::RobotModel& robot, const HtampOptions& options,
+                 const std::vector<std::array<bool, 2>>& reaches)
+      : problem_(problem), robot_(robot), options_(options), reaches_(reaches) {}
+
+  // Makes a reasoner unless there is one (there is none before the first trial and after a failed search).
+  void prepare() {
+    if (current_) return;
+    reasoning::MotionParams params = options_.motion;
+    if (2 * failed_searches_ >= options_.max_trials)
+      params.clearance = std::min(params.clearance, options_.fallback_clearance);
+    current_ = std::make_unique<reasoning::Reasoner>(problem_, robot_, params,
+                                                     trial_seed(options_.seed, 1000 * failed_searches_));
+    current_->set_arm_reach(reaches_);
+    lemmas_ = std::make_unique<LemmaStore>();
+  }
+  reasoning::Reasoner& reasoner() { return *current_; }
+  LemmaStore& lemmas() { return *lemmas_; }
+
+  // The current reasoner's trial failed its search: the next trial gets a new one.
+  void search_failed() {
+    retire();
+    ++failed_searches_;
+  }
+
+  // Retires the current reasoner and writes the totals of all into `result`.
+  void report(HtampResult& result) {
+    if (current_) retire();
+    result.lemmas = lemma_count_;
+    result.cache_hits = cache_hits_;
+    result.cache_misses = cache_misses_;
+    result.times.reasoning = spent_.seconds;
+    result.times.reachability = spent_.reachability_seconds;
+    result.times.spatial = spent_.spatial_seconds;
+    result.times.manipulation = spent_.manipulation_seconds;
+  }
+
+ private:
+  void retire() {
+    lemma_count_ += lemmas_->size();
+    cache_hits_ += current_->cache().hits;
+    cache_misses_ += current_->cache().misses;
+    spent_.seconds += current_->stats().seconds;
+    spent_.reachability_seconds += current_->stats().reachability_seconds;
+    spent_.spatial_seconds += current_->stats().spatial_seconds;
+    spent_.manipulation_seconds += current_->stats().manipulation_seconds;
+    current_.reset();
+    lemmas_.reset();
+  }
+
+  const scene::Problem& problem_;
+  const geometry::RobotModel& robot_;
+  const HtampOptions& options_;
+  const std::vector<std::array<bool, 2>>& reaches_;
+  std::unique_ptr<reasoning::Reasoner> current_;
+  std::unique_ptr<LemmaStore> lemmas_;
+  int failed_searches_ = 0;  // each gives the next reasoner its seed
+  long lemma_count_ = 0, cache_hits_ = 0, cache_misses_ = 0;
+  reasoning::ReasonerStats spent_;
+};
+
+// What the trials of one problem share, besides the reasoner.
+struct TrialSetting {
+  const scene::Problem& problem;
+  const geometry::RobotModel& robot;
+  const HtampOptions& options;
+  const TaskGeometry& geometry;
+  const task::Task& task;
+  const task::Deadline& deadline;
+};
+
+enum class TrialEnd { Solved, Timeout, SearchFailed, NoMotions };
+
+// Alg. 3's search: enforced hill-climbing; when it gets stuck, a new trial with freshly sampled geometry.
+// The last trial falls back to FF's complete best-first search.
+task::SearchResult trial_search(const TrialSetting& t, task::Heuristic& heuristic, const task::State& start,
+                                LazyMotionValidator& validator, bool last) {
+  if (!last) {
+    task::EhcOptions eo;
+    eo.deadline = t.deadline;
+    eo.validator = &validator;
+    eo.max_plateau_evaluations = t.options.max_plateau_evaluations;
+    return task::enforced_hill_climbing(t.task, heuristic, start, eo);
+  }
+  task::PlannerOptions po;
+  po.deadline = t.deadline;
+  po.validator = &validator;
+  return task::plan_with_ff_strategy(t.task, heuristic, start, po).result;
+}
+
+// Adds a trial's search, heuristic and motion statistics to the totals over all trials.
+void add_trial_statistics(const task::SearchStatistics& search, const CheckerStats& checker,
+                          const ValidatorStats& motion, HtampResult& result) {
+  result.evaluated += search.evaluated;
+  result.expanded += search.expanded;
+  result.rejected_transitions += search.rejected_transitions;
+  result.heuristic_rejections += checker.rejections;
+  result.times.motion += motion.rrt_seconds;
+  result.motion_queries += motion.rrt_queries;
+  result.learned_facts += checker.facts;
+}
+
+void log_trial(std::FILE* log, int trial, const task::SearchResult& search, reasoning::Reasoner& reasoner) {
+  if (!log) return;
+  const reasoning::ReasonerStats& r = reasoner.stats();
+  std::fprintf(log, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
+               trial + 1, task::to_string(search.status), search.statistics.evaluated, r.pick_queries, r.pick_skeletons,
+               r.place_queries, r.placements, r.seconds, r.reachability_seconds, r.spatial_seconds,
+               r.manipulation_seconds);
+}
+
+// One trial (0-based): slots sampled with its seed, the search guided by the geometric heuristic with
+// motions planned lazily, its statistics added to `result`, and when solved the hybrid plan in `result`.
+TrialEnd run_trial(const TrialSetting& t, int trial, reasoning::Reasoner& reasoner, LemmaStore& lemmas,
+                   HtampResult& result) {
+  const HtampOptions& options = t.options;
+  const uint64_t seed = trial_seed(options.seed, trial);
+  SlotTable slots(t.geometry, t.problem, options.slots, trial == 0 ? 0 : seed);
+  HtampContext ctx{t.problem, t.geometry, reasoner, slots, {}, {}, &lemmas, options.log};
+  GeometricChecker checker(ctx);
+  task::FfHeuristic ff(t.task);
+  const int max_updates =
+      std::max(options.max_updates, options.max_updates_per_object * static_cast<int>(t.problem.movable.size()));
+  task::CheckedRelaxedPlanHeuristic heuristic(t.task, ff, checker, max_updates);
+  const task::State start = task::initial_state(t.task);
+  MotionSettings ms = options.rrt;
+  ms.seed = seed;
+  LazyMotionValidator validator(ctx, t.robot, start, ms);
+
+  const task::SearchResult search = trial_search(t, heuristic, start, validator, trial + 1 >= options.max_trials);
+  add_trial_statistics(search.statistics, checker.stats(), validator.stats(), result);
+  log_trial(options.log, trial, search, reasoner);
+  if (search.status == task::SearchStatus::Timeout) {
+    result.status = HtampResult::Status::Timeout;
+    result.message = "time limit reached in trial " + std::to_string(trial + 1);
+    return TrialEnd::Timeout;
+  }
+  if (search.status != task::SearchStatus::Solved) {
+    result.message = std::string("trial ") + std::to_string(trial + 1) + ": search " + task::to_string(search.status);
+    return TrialEnd::SearchFailed;
+  }
+
+  // Replay the plan through the validator's records: the hybrid plan.
+  std::vector<std::string> names;
+  std::optional<sim::HybridPlan> plan = replay_hybrid_plan(t.problem, t.task, validator, start, search.plan, &names);
+  if (!plan) {
+    result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
+    return TrialEnd::NoMotions;
+  }
+  result.status = HtampResult::Status::Solved;
+  result.plan = std::move(names);
+  result.hybrid = std::move(*plan);
+  result.message.clear();
+  return TrialEnd::Solved;
+}
+
 }  // namespace
 
 const char* status_name(HtampResult::Status s) {
@@ -76,118 +239,22 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
   result.facts = task.num_facts();
   result.actions = task.num_actions();
 
-  // A reasoner's answers and pick skeletons depend on the geometry and its seed (the IK postures it
-  // found) alone, not on the trial: trials reuse what earlier ones computed, with the lemmas learned from
-  // it. A trial whose search failed drew postures that (for all it knows) allow no plan: the next one
-  // starts from a reasoner with another seed (Alg. 3's restart resamples the geometry) and its own lemmas.
-  std::unique_ptr<reasoning::Reasoner> owned;
-  std::unique_ptr<LemmaStore> owned_lemmas;
-  int failed_searches = 0;  // each gives the next reasoner its seed
-  long lemma_count = 0, cache_hits = 0, cache_misses = 0;
-  reasoning::ReasonerStats spent;
-  auto retire_reasoner = [&] {
-    lemma_count += owned_lemmas->size();
-    cache_hits += owned->cache().hits;
-    cache_misses += owned->cache().misses;
-    spent.seconds += owned->stats().seconds;
-    spent.reachability_seconds += owned->stats().reachability_seconds;
-    spent.spatial_seconds += owned->stats().spatial_seconds;
-    spent.manipulation_seconds += owned->stats().manipulation_seconds;
-    owned.reset();
-    owned_lemmas.reset();
-  };
+  // Alg. 3's restarts: a trial that failed its search gets a new reasoner, one that found no motions
+  // for its plan keeps it.
+  const TrialSetting setting{problem, robot, options, geometry, task, deadline};
+  TrialReasoners reasoners(problem, robot, options, reaches);
   for (int trial = 0; trial < options.max_trials; ++trial) {
-    if (!owned) {  // the first trial, or the last one's search failed
-      reasoning::MotionParams params = options.motion;
-      if (2 * failed_searches >= options.max_trials)
-        params.clearance = std::min(params.clearance, options.fallback_clearance);
-      owned = std::make_unique<reasoning::Reasoner>(problem, robot, params,
-                                                    trial_seed(options.seed, 1000 * failed_searches));
-      owned->set_arm_reach(reaches);
-      owned_lemmas = std::make_unique<LemmaStore>();
-    }
-    reasoning::Reasoner& reasoner = *owned;
-    LemmaStore& lemmas = *owned_lemmas;
+    reasoners.prepare();
     if (deadline.expired()) {
       result.status = HtampResult::Status::Timeout;
       break;
     }
     result.trials = trial + 1;
-    const uint64_t seed = trial_seed(options.seed, trial);
-    SlotTable slots(geometry, problem, options.slots, trial == 0 ? 0 : seed);
-    HtampContext ctx{problem, geometry, reasoner, slots, {}, {}, &lemmas, options.log};
-    GeometricChecker checker(ctx);
-    task::FfHeuristic ff(task);
-    const int max_updates =
-        std::max(options.max_updates, options.max_updates_per_object * static_cast<int>(problem.movable.size()));
-    task::CheckedRelaxedPlanHeuristic heuristic(task, ff, checker, max_updates);
-    const task::State start = task::initial_state(task);
-    MotionSettings ms = options.rrt;
-    ms.seed = seed;
-    LazyMotionValidator validator(ctx, robot, start, ms);
-
-    // Alg. 3: enforced hill-climbing; when it gets stuck, a new trial with freshly sampled geometry. The
-    // last trial falls back to FF's complete best-first search.
-    task::PlannerResult pr;
-    if (trial + 1 < options.max_trials) {
-      task::EhcOptions eo;
-      eo.deadline = deadline;
-      eo.validator = &validator;
-      eo.max_plateau_evaluations = options.max_plateau_evaluations;
-      pr.result = task::enforced_hill_climbing(task, heuristic, start, eo);
-    } else {
-      task::PlannerOptions po;
-      po.deadline = deadline;
-      po.validator = &validator;
-      pr = task::plan_with_ff_strategy(task, heuristic, start, po);
-    }
-    result.evaluated += pr.result.statistics.evaluated;
-    result.expanded += pr.result.statistics.expanded;
-    result.rejected_transitions += pr.result.statistics.rejected_transitions;
-    result.heuristic_rejections += checker.stats().rejections;
-    if (options.log)
-      std::fprintf(options.log, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
-                   trial + 1, task::to_string(pr.result.status), pr.result.statistics.evaluated, reasoner.stats().pick_queries, reasoner.stats().pick_skeletons,
-                   reasoner.stats().place_queries, reasoner.stats().placements, reasoner.stats().seconds,
-                   reasoner.stats().reachability_seconds, reasoner.stats().spatial_seconds,
-                   reasoner.stats().manipulation_seconds);
-    result.times.motion += validator.stats().rrt_seconds;
-    result.motion_queries += validator.stats().rrt_queries;
-    result.learned_facts += checker.stats().facts;
-
-    if (pr.result.status == task::SearchStatus::Timeout) {
-      result.status = HtampResult::Status::Timeout;
-      result.message = "time limit reached in trial " + std::to_string(trial + 1);
-      break;
-    }
-    if (pr.result.status != task::SearchStatus::Solved) {
-      result.message = std::string("trial ") + std::to_string(trial + 1) + ": search " + task::to_string(pr.result.status);
-      retire_reasoner();
-      ++failed_searches;
-      continue;
-    }
-
-    // Replay the plan through the validator's records: the hybrid plan.
-    std::vector<std::string> names;
-    std::optional<sim::HybridPlan> plan = replay_hybrid_plan(problem, task, validator, start, pr.result.plan, &names);
-    if (!plan) {
-      result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
-      continue;
-    }
-    result.status = HtampResult::Status::Solved;
-    result.plan = std::move(names);
-    result.hybrid = std::move(*plan);
-    result.message.clear();
-    break;
+    const TrialEnd end = run_trial(setting, trial, reasoners.reasoner(), reasoners.lemmas(), result);
+    if (end == TrialEnd::SearchFailed) reasoners.search_failed();
+    if (end == TrialEnd::Solved || end == TrialEnd::Timeout) break;
   }
-  if (owned) retire_reasoner();
-  result.lemmas = lemma_count;
-  result.cache_hits = cache_hits;
-  result.cache_misses = cache_misses;
-  result.times.reasoning = spent.seconds;
-  result.times.reachability = spent.reachability_seconds;
-  result.times.spatial = spent.spatial_seconds;
-  result.times.manipulation = spent.manipulation_seconds;
+  reasoners.report(result);
   result.times.total = since(t0);
   result.times.task = std::max(0.0, result.times.total - result.times.grounding - result.times.reasoning - result.times.motion);
   return result;

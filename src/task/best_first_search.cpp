@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <queue>
 
 #include "task/h2_pruning.h"
@@ -30,162 +31,256 @@ struct Later {
 
 using OpenList = std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later>;
 
+// The search's open lists, alternated as in LAMA: each has a priority counter, the non-empty list with
+// the lowest is taken from next and counts up, and progress lowers the preferred lists' counters by the boost.
+class AlternatingOpenLists {
+ public:
+  enum List {
+    kAll,               // all successors by h_FF
+    kHelpful,           // successors by helpful actions by h_FF
+    kLandmarks,         // all successors by the landmark count
+    kLandmarksHelpful,  // successors by helpful actions by the landmark count
+    kNovelty,           // all successors by the parent's novelty among the states with its h_FF, then by that h
+    kLists
+  };
+
+  explicit AlternatingOpenLists(int preferred_boost) : preferred_boost_(preferred_boost) {}
+
+  void push(List list, int key, int parent, ActionId action) {
+    lists_[list].push(OpenEntry{key, sequence_++, parent, action});
+  }
+
+  // From the non-empty list with the lowest counter (preferred lists win ties); nothing when all are empty.
+  std::optional<OpenEntry> pop() {
+    int q = -1;
+    for (int k : {kHelpful, kLandmarksHelpful, kAll, kLandmarks, kNovelty})
+      if (!lists_[k].empty() && (q < 0 || priority_[k] < priority_[q])) q = k;
+    if (q < 0) return std::nullopt;
+    ++priority_[q];
+    OpenEntry entry = lists_[q].top();
+    lists_[q].pop();
+    return entry;
+  }
+
+  void boost_preferred() {
+    priority_[kHelpful] -= preferred_boost_;
+    priority_[kLandmarksHelpful] -= preferred_boost_;
+  }
+
+ private:
+  OpenList lists_[kLists];
+  long priority_[kLists] = {};
+  long sequence_ = 0;  // shared by the lists
+  int preferred_boost_;
+};
+
 struct Node {
   int parent;
   ActionId action;
 };
 
+// One run of the search (see best_first_search.h): its nodes, open lists and optional components.
+class BestFirstSearch {
+ public:
+  BestFirstSearch(const Task& task, Heuristic& heuristic, const State& start, const BestFirstOptions& options)
+      : task_(task),
+        heuristic_(heuristic),
+        start_(start),
+        options_(options),
+        goal_(options.goal.empty() ? task.goal : options.goal),
+        exhausted_(options.goal.empty() ? SearchStatus::Unsolvable : SearchStatus::Failed),
+        successors_(task),
+        registry_(task.num_facts()),
+        open_(options.preferred_boost) {
+    if (options.use_novelty) novelty_ = std::make_unique<NoveltyTable>(task.num_facts());
+  }
+
+  SearchResult run() {
+    try {
+      return clock_.finish(result_, search());
+    } catch (const TimeoutError&) {
+      return clock_.finish(result_, SearchStatus::Timeout);
+    }
+  }
+
+ private:
+  SearchStatus search();
+  // Builds the dead-end detectors and the landmark graph the options ask for (they check the deadline).
+  void build_components();
+  // Takes one entry from the open lists: its state is generated and, if new and not refused, expanded.
+  // The search's end when it reaches the goal or the memory guard.
+  std::optional<SearchStatus> take(const OpenEntry& entry);
+  // A refused transition: the facts it names are added to the parent's state, which is expanded as a new
+  // node on the same path; a refusal that teaches nothing forbids the action in that state.
+  void refuse(const OpenEntry& entry, const State& parent, const TransitionCheck& check);
+  // Evaluates the node's state and puts its successors into the open lists; false on a dead end.
+  bool expand(State s, int id);
+  // Records the best h_FF and landmark count; true when one improves on an earlier best.
+  bool improves_best(int h, int lm);
+  void push_successors(const State& s, int id, const Evaluation& e, int lm);
+
+  std::pair<int, bool> register_node(const State& s, int parent, ActionId action);
+  void copy_node(int from);  // the same path, for a state that learned facts
+  void extract_plan(int id);
+  bool h2_dead_end(const State& s) { return h2_ && h2_->dead_end(s, goal_, options_.deadline); }
+  SearchStatistics& stats() { return result_.statistics; }
+
+  SearchClock clock_;
+  SearchResult result_;
+  const Task& task_;
+  Heuristic& heuristic_;
+  const State& start_;
+  const BestFirstOptions& options_;
+  const std::vector<FactId>& goal_;
+  const SearchStatus exhausted_;  // when the open lists run empty
+  SuccessorGenerator successors_;
+  ForbiddenTransitions forbidden_;
+  StateRegistry registry_;
+  std::vector<Node> nodes_;
+  AlternatingOpenLists open_;
+  std::unique_ptr<NoveltyTable> novelty_;
+  int best_h_ = -1, best_lm_ = -1;
+  std::vector<ActionId> applicable_;
+  std::unique_ptr<LandmarkGraph> landmarks_;
+  std::vector<LandmarkGraph::Reached> reached_;  // per node, when landmarks are used
+  std::unique_ptr<ProbedH2DeadEnds> h2_;         // see BestFirstOptions::h2_dead_ends
+};
+
+SearchStatus BestFirstSearch::search() {
+  build_components();
+  const int root = register_node(start_, -1, -1).first;
+  if (start_.contains_all(goal_)) {
+    result_.end_state = start_;
+    return SearchStatus::Solved;
+  }
+  if (!expand(start_, root)) return exhausted_;
+  while (true) {
+    options_.deadline.check();
+    std::optional<OpenEntry> entry = open_.pop();
+    if (!entry) return exhausted_;
+    if (std::optional<SearchStatus> end = take(*entry)) return *end;
+  }
+}
+
+void BestFirstSearch::build_components() {
+  if (options_.h2_dead_ends) h2_ = std::make_unique<ProbedH2DeadEnds>(task_, options_.h2_max_facts, options_.h2_probe);
+  if (options_.use_landmarks && options_.goal.empty()) {
+    landmarks_ = std::make_unique<LandmarkGraph>(task_, start_, options_.deadline, options_.goal_agenda);
+    if (landmarks_->size() == 0) landmarks_.reset();
+  }
+}
+
+std::optional<SearchStatus> BestFirstSearch::take(const OpenEntry& entry) {
+  State parent = registry_.get(entry.parent);
+  State child = apply(task_, parent, entry.action);
+  ++stats().generated;
+  if (registry_.find(child) >= 0) return std::nullopt;
+  if (options_.validator) {
+    TransitionCheck check = options_.validator->check(parent, entry.action, child);
+    if (!check.accepted) {
+      refuse(entry, parent, check);
+      return std::nullopt;
+    }
+  }
+  const int id = register_node(child, entry.parent, entry.action).first;
+  if (child.contains_all(goal_)) {
+    extract_plan(id);
+    result_.end_state = child;
+    return SearchStatus::Solved;
+  }
+  if (registry_.size() > options_.max_states) return SearchStatus::Failed;
+  expand(child, id);
+  return std::nullopt;
+}
+
+void BestFirstSearch::refuse(const OpenEntry& entry, const State& parent, const TransitionCheck& check) {
+  ++stats().rejected_transitions;
+  State updated = parent;
+  add_facts(task_, updated, check.facts_to_add);
+  if (updated == parent) {
+    forbidden_.add(parent, entry.action);
+    return;
+  }
+  auto [uid, fresh] = registry_.insert(updated);
+  if (fresh) {
+    copy_node(entry.parent);
+    expand(updated, uid);
+  }
+}
+
+bool BestFirstSearch::expand(State s, int id) {
+  if (options_.pattern_dead_ends && options_.pattern_dead_ends->dead_end(s)) return false;
+  Evaluation e = evaluate_and_learn(task_, heuristic_, s, goal_, stats());
+  if (e.dead_end || h2_dead_end(s)) return false;
+  if (!e.learned_facts.empty()) {
+    auto [updated, fresh] = registry_.insert(s);
+    if (fresh) copy_node(id);
+    id = updated;
+  }
+  ++stats().expanded;
+  const int lm = landmarks_ ? landmarks_->count(reached_[id], s) : 0;
+  if (improves_best(e.h, lm)) open_.boost_preferred();
+  push_successors(s, id, e, lm);
+  return true;
+}
+
+bool BestFirstSearch::improves_best(int h, int lm) {
+  bool improved = false;
+  if (best_h_ < 0 || h < best_h_) {
+    improved = best_h_ >= 0;
+    best_h_ = h;
+  }
+  if (landmarks_ && (best_lm_ < 0 || lm < best_lm_)) {
+    improved = improved || best_lm_ >= 0;
+    best_lm_ = lm;
+  }
+  return improved;
+}
+
+void BestFirstSearch::push_successors(const State& s, int id, const Evaluation& e, int lm) {
+  using Lists = AlternatingOpenLists;
+  // Novelty first, h_FF among equal novelty (h fits below 2^24 in the key).
+  const int novelty_key = novelty_ ? novelty_->record(s, e.h) * (1 << 24) + std::min(e.h, (1 << 24) - 1) : 0;
+  successors_.applicable_actions(s, applicable_);
+  for (ActionId a : applicable_) {
+    if (!forbidden_.empty() && forbidden_.contains(s, a)) continue;
+    const bool helpful = options_.use_helpful_actions &&
+                         std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a);
+    open_.push(Lists::kAll, e.h, id, a);
+    if (helpful) open_.push(Lists::kHelpful, e.h, id, a);
+    if (novelty_) open_.push(Lists::kNovelty, novelty_key, id, a);
+    if (landmarks_) {
+      open_.push(Lists::kLandmarks, lm, id, a);
+      if (helpful) open_.push(Lists::kLandmarksHelpful, lm, id, a);
+    }
+  }
+}
+
+std::pair<int, bool> BestFirstSearch::register_node(const State& s, int parent, ActionId action) {
+  auto [id, fresh] = registry_.insert(s);
+  if (fresh) {
+    nodes_.push_back(Node{parent, action});
+    if (landmarks_)
+      reached_.push_back(parent < 0 ? landmarks_->initial_reached(s) : landmarks_->progress(reached_[parent], s));
+  }
+  return {id, fresh};
+}
+
+void BestFirstSearch::copy_node(int from) {
+  nodes_.push_back(nodes_[from]);
+  if (landmarks_) reached_.push_back(reached_[from]);
+}
+
+void BestFirstSearch::extract_plan(int id) {
+  for (int n = id; nodes_[n].parent >= 0; n = nodes_[n].parent) result_.plan.push_back(nodes_[n].action);
+  std::reverse(result_.plan.begin(), result_.plan.end());
+}
+
 }  // namespace
 
 SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, const State& start,
                                       const BestFirstOptions& options) {
-  SearchClock clock;
-  SearchResult result;
-  SearchStatistics& stats = result.statistics;
-  auto finish = [&](SearchStatus status) { return clock.finish(result, status); };
-
-  const std::vector<FactId>& goal = options.goal.empty() ? task.goal : options.goal;
-  const SearchStatus exhausted = options.goal.empty() ? SearchStatus::Unsolvable : SearchStatus::Failed;
-  SuccessorGenerator successors(task);
-  ForbiddenTransitions forbidden;
-  StateRegistry registry(task.num_facts());
-  std::vector<Node> nodes;
-  // 0: all successors by h_FF, 1: successors by helpful actions by h_FF, 2 and 3: the same by the
-  // landmark count.
-  // 4: all successors by the parent's novelty among the states with its h_FF, then by that h.
-  OpenList open[5];
-  long priority[5] = {0, 0, 0, 0, 0};
-  std::unique_ptr<NoveltyTable> novelty;
-  if (options.use_novelty) novelty = std::make_unique<NoveltyTable>(task.num_facts());
-  long sequence = 0;
-  int best_h = -1, best_lm = -1;
-  std::vector<ActionId> applicable;
-
-  std::unique_ptr<LandmarkGraph> landmarks;  // built inside the try below: it checks the deadline
-  std::vector<LandmarkGraph::Reached> reached;  // per node, when landmarks are used
-
-  // h^2 dead-end checks (see BestFirstOptions::h2_dead_ends).
-  std::unique_ptr<ProbedH2DeadEnds> h2;
-  auto h2_dead_end = [&](const State& s) { return h2 && h2->dead_end(s, goal, options.deadline); };
-
-  auto register_node = [&](const State& s, int parent, ActionId action) {
-    auto [id, fresh] = registry.insert(s);
-    if (fresh) {
-      nodes.push_back(Node{parent, action});
-      if (landmarks) reached.push_back(parent < 0 ? landmarks->initial_reached(s) : landmarks->progress(reached[parent], s));
-    }
-    return std::make_pair(id, fresh);
-  };
-  auto copy_node = [&](int from) {
-    nodes.push_back(nodes[from]);
-    if (landmarks) reached.push_back(reached[from]);
-  };
-  auto extract_plan = [&](int id) {
-    for (int n = id; nodes[n].parent >= 0; n = nodes[n].parent) result.plan.push_back(nodes[n].action);
-    std::reverse(result.plan.begin(), result.plan.end());
-  };
-  // Evaluates the node's state and puts its successors into the open lists; false on a dead end.
-  auto expand = [&](State s, int id) {
-    if (options.pattern_dead_ends && options.pattern_dead_ends->dead_end(s)) return false;
-    Evaluation e = evaluate_and_learn(task, heuristic, s, goal, stats);
-    if (e.dead_end || h2_dead_end(s)) return false;
-    if (!e.learned_facts.empty()) {
-      auto [updated, fresh] = registry.insert(s);
-      if (fresh) copy_node(id);  // same path, more knowledge
-      id = updated;
-    }
-    ++stats.expanded;
-    int lm = landmarks ? landmarks->count(reached[id], s) : 0;
-    bool progress = false;
-    if (best_h < 0 || e.h < best_h) {
-      progress = best_h >= 0;
-      best_h = e.h;
-    }
-    if (landmarks && (best_lm < 0 || lm < best_lm)) {
-      progress = progress || best_lm >= 0;
-      best_lm = lm;
-    }
-    if (progress) {
-      priority[1] -= options.preferred_boost;
-      priority[3] -= options.preferred_boost;
-    }
-    // Novelty first, h_FF among equal novelty (h fits below 2^24 in the key).
-    const int novelty_key = novelty ? novelty->record(s, e.h) * (1 << 24) + std::min(e.h, (1 << 24) - 1) : 0;
-    successors.applicable_actions(s, applicable);
-    for (ActionId a : applicable) {
-      if (!forbidden.empty() && forbidden.contains(s, a)) continue;
-      bool helpful = options.use_helpful_actions &&
-                     std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a);
-      open[0].push(OpenEntry{e.h, sequence++, id, a});
-      if (helpful) open[1].push(OpenEntry{e.h, sequence++, id, a});
-      if (novelty) open[4].push(OpenEntry{novelty_key, sequence++, id, a});
-      if (landmarks) {
-        open[2].push(OpenEntry{lm, sequence++, id, a});
-        if (helpful) open[3].push(OpenEntry{lm, sequence++, id, a});
-      }
-    }
-    return true;
-  };
-
-  try {
-    if (options.h2_dead_ends) h2 = std::make_unique<ProbedH2DeadEnds>(task, options.h2_max_facts, options.h2_probe);
-    if (options.use_landmarks && options.goal.empty()) {
-      landmarks = std::make_unique<LandmarkGraph>(task, start, options.deadline, options.goal_agenda);
-      if (landmarks->size() == 0) landmarks.reset();
-    }
-    auto [root, fresh_root] = register_node(start, -1, -1);
-    (void)fresh_root;
-    if (start.contains_all(goal)) {
-      result.end_state = start;
-      return finish(SearchStatus::Solved);
-    }
-    if (!expand(start, root)) return finish(exhausted);
-    while (true) {
-      options.deadline.check();
-      // The non-empty open list with the lowest priority counter; preferred lists win ties.
-      int q = -1;
-      for (int k : {1, 3, 0, 2, 4})
-        if (!open[k].empty() && (q < 0 || priority[k] < priority[q])) q = k;
-      if (q < 0) break;
-      ++priority[q];
-      OpenEntry entry = open[q].top();
-      open[q].pop();
-      State parent = registry.get(entry.parent);
-      State child = apply(task, parent, entry.action);
-      ++stats.generated;
-      if (registry.find(child) >= 0) continue;
-      if (options.validator) {
-        TransitionCheck check = options.validator->check(parent, entry.action, child);
-        if (!check.accepted) {
-          ++stats.rejected_transitions;
-          State updated = parent;
-          add_facts(task, updated, check.facts_to_add);
-          if (updated == parent) {
-            forbidden.add(parent, entry.action);
-            continue;
-          }
-          auto [uid, fresh] = registry.insert(updated);
-          if (fresh) {
-            copy_node(entry.parent);
-            expand(updated, uid);
-          }
-          continue;
-        }
-      }
-      auto [id, fresh] = register_node(child, entry.parent, entry.action);
-      (void)fresh;
-      if (child.contains_all(goal)) {
-        extract_plan(id);
-        result.end_state = child;
-        return finish(SearchStatus::Solved);
-      }
-      if (registry.size() > options.max_states) return finish(SearchStatus::Failed);
-      expand(child, id);
-    }
-  } catch (const TimeoutError&) {
-    return finish(SearchStatus::Timeout);
-  }
-  return finish(exhausted);
+  return BestFirstSearch(task, heuristic, start, options).run();
 }
 
 }  // namespace htamp::task
