@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <tuple>
+#include <unistd.h>
 
 #include "core/error.h"
 #include "harness/paper_results.h"
@@ -37,7 +38,7 @@ RunRecord run(const std::string& label, int objects, uint64_t scene, uint64_t se
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("htamp_report_test_" + name)).string();
+  return (std::filesystem::temp_directory_path() / ("htamp_report_test_" + std::to_string(::getpid()) + "_" + name)).string();
 }
 
 TEST(RunCsv, RoundTripKeepsEveryFieldEvenQuotedText) {

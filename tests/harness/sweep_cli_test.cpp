@@ -37,7 +37,7 @@ std::string words(std::initializer_list<std::string> parts) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("htamp_sweep_cli_test_" + name);
+  const fs::path d = fs::temp_directory_path() / ("htamp_sweep_cli_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

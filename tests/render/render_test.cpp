@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <unistd.h>
 
 #include "render/camera_view.h"
 #include "render/contact_sheet.h"
@@ -65,7 +66,7 @@ TEST(Image, PngRoundTripAndResize) {
       img.pixel(x, y)[0] = static_cast<uint8_t>(x * 4);
       img.pixel(x, y)[1] = static_cast<uint8_t>(y * 8);
     }
-  const auto path = std::filesystem::temp_directory_path() / "htamp_render_test.png";
+  const auto path = std::filesystem::temp_directory_path() / ("htamp_render_test_" + std::to_string(::getpid()) + ".png");
   write_png(img, path.string());
   Image back = read_png(path.string());
   std::filesystem::remove(path);
