@@ -15,6 +15,16 @@ using geometry::Arm;
 
 Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
 
+// The grasp `r` carries its object with when it is already chosen: the one it is held with, or, the arm
+// standing at the object's pre-grasp, the pending one.
+std::optional<int> carried_grasp(const Realized* real, const DecodedState& d, const ActionRef& r) {
+  if (!real) return std::nullopt;
+  if (real->held[r.arm] == r.object) return real->held_grasp[r.arm];
+  if (real->held[r.arm] < 0 && real->pending_grasp[r.arm] >= 0 && !d.at[r.arm].home && d.at[r.arm].object == r.object)
+    return real->pending_grasp[r.arm];
+  return std::nullopt;
+}
+
 }  // namespace
 
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
@@ -86,142 +96,151 @@ task::RelaxedPlanCheck GeometricChecker::check(const task::State& s, const task:
   }
 }
 
+// The relaxed plan's actions see the state's geometry, except for the objects earlier actions carried.
+struct GeometricChecker::Pass {
+  const task::State& s;
+  const DecodedState& d;
+  WorldView world;             // the state's, with every carried object at the slot it was carried to
+  const Realized* real;        // ctx_.realized_of(s): the grasps of the held objects, or null
+  bool may_resample;           // misplaced carried objects may have their slots sampled again
+  bool& resampled;             // set when they were: the caller checks again
+  task::RelaxedPlanCheck out;  // the verdict being built
+  std::map<int, int> carried;  // object -> the slot an earlier relaxed action carried it to
+};
+
+// Alg. 1 on each action of the relaxed plan, layer by layer; the first that learns facts or resamples a
+// slot ends the walk.
 task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const task::Evaluation& relaxed,
                                                     bool may_resample, bool& resampled) {
   const TaskGeometry& g = ctx_.geometry;
   const DecodedState d = g.decode(s);
-  WorldView world = ctx_.world_of(s, d);
-  const Realized* real = ctx_.realized_of(s);
-  task::RelaxedPlanCheck out;
-  std::map<int, int> carried;  // object -> the slot an earlier relaxed action carried it to
-
-  // Objects in the way only where this relaxed plan carried them: their places are sampled again and the
-  // check is redone.
-  auto resample = [&](const std::vector<int>& misplaced) {
-    for (int b : misplaced) ctx_.slots.forget(b, carried[b]);
-    resampled = true;
-    return out;
-  };
-  auto reject = [&](std::vector<std::optional<task::FactId>> facts, long& counter) {
-    for (const auto& f : facts)
-      if (f && !s.test(*f)) out.facts_to_add.push_back(*f);
-    if (ctx_.log)
-      for (task::FactId f : out.facts_to_add) std::fprintf(ctx_.log, "  learn %s\n", g.task().fact_name(f).c_str());
-    if (out.facts_to_add.empty()) return false;
-    stats_.facts += static_cast<long>(out.facts_to_add.size());
-    if (ctx_.lemmas && keep_ && &counter == &stats_.iscrit)
-      for (task::FactId f : out.facts_to_add) ctx_.lemmas->learn(placement_, f);
-    out.accepted = false;
-    ++stats_.rejections;
-    ++counter;
-    return true;
-  };
-
+  Pass p{s, d, ctx_.world_of(s, d), ctx_.realized_of(s), may_resample, resampled, {}, {}};
   for (const auto& layer : relaxed.relaxed_plan.layers) {
     for (task::ActionId a : layer) {
       const ActionRef r = g.action(a);
-      if (r.kind == ActionRef::Kind::Move) {
-        const std::optional<Pose> at = ctx_.slots.pose(r.object, r.to_slot);
-        if (!at) continue;  // a slot nothing has been carried to yet: nothing to check
-        WorldView w = world;
-        w.poses[r.object] = *at;
-        w.present[r.object] = true;
-        clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
-        const reasoning::ReachAnswer ans =
-            ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
-        if (ans.ok) continue;
-        if (!ans.blockers.empty()) {
-          // Blockers where the state has them are critical; blockers only the relaxed plan carried there
-          // say that their new place is bad: it is sampled again.
-          std::vector<std::optional<task::FactId>> facts;
-          std::vector<int> misplaced;
-          for (const std::string& name : ans.blockers) {
-            const int b = ctx_.reasoner.object_index(name);
-            auto c = carried.find(b);
-            if (c == carried.end()) facts.push_back(g.iscrit(b, r.object, r.to_slot, r.arm));
-            else misplaced.push_back(b);
-          }
-          if (reject(facts, stats_.iscrit)) return out;
-          if (!misplaced.empty() && may_resample) return resample(misplaced);
-          std::vector<std::optional<task::FactId>> infeas;
-          for (int b : misplaced) infeas.push_back(g.infeas(b, carried[b]));
-          if (reject(infeas, stats_.infeas)) return out;
-          continue;  // nothing new to learn here: let the search find out
-        }
-        if (reject({g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)) return out;
-      } else if (r.kind == ActionRef::Kind::MoveHolding) {
-        const Pose from = ctx_.slots.pose(r.object, r.from_slot).value_or(world.poses[r.object]);
-        std::optional<int> held;
-        if (real && real->held[r.arm] == r.object) held = real->held_grasp[r.arm];
-        // The arm stands at the object's pre-grasp: the grasp is chosen, it is the one to carry with.
-        if (real && !held && real->held[r.arm] < 0 && real->pending_grasp[r.arm] >= 0 && !d.at[r.arm].home &&
-            d.at[r.arm].object == r.object)
-          held = real->pending_grasp[r.arm];
-        WorldView w = world;
-        w.poses[r.object] = from;
-        w.present[r.object] = !held.has_value();
-        clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
-        clear_zone(ctx_.problem, g.symbolic(), r.object, r.from_slot, w);
-        clear_stacked_on(g.symbolic(), ctx_.slots, r.object, r.to_slot, w);
-        if (!held) clear_known_blockers(g, s, r.object, r.from_slot, r.arm, w);
-        clear_known_blockers(g, s, r.object, r.to_slot, r.arm, w);
-        std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
-        if (!to && waits_for_bottom(g.symbolic(), ctx_.slots, r.object, r.to_slot)) continue;
-        int grasp = -1;
-        if (!to) {
-          bool placed = false;
-          std::set<std::string> blockers;
-          grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers);
-          if (grasp < 0) {
-            // In the way only where the relaxed plan carried them: an order the search has to find, not a
-            // fact about this arm; their places are sampled again, else nothing is learned.
-            std::vector<int> misplaced;
-            for (const std::string& name : blockers) {
-              const int b = ctx_.reasoner.object_index(name);
-              if (carried.count(b)) misplaced.push_back(b);
-            }
-            if (!misplaced.empty()) {
-              if (!may_resample) continue;
-              return resample(misplaced);
-            }
-            // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
-            if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) continue;
-            if (placed ? reject({g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)
-                       : reject({g.infeas(r.object, r.to_slot)}, stats_.infeas))
-              return out;
-            continue;
-          }
-          to = ctx_.slots.pose(r.object, r.to_slot);
-        } else {
-          reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
-          if (!t.ok && (held || resampled_on_failure(g.symbolic(), r.object, r.to_slot)) && d.slot[r.object] != r.to_slot) {
-            // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
-            t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);
-            t.ok = t.grasp >= 0;
-            if (t.ok) to = ctx_.slots.pose(r.object, r.to_slot);
-          }
-          if (!t.ok) {
-            std::vector<std::optional<task::FactId>> facts;
-            for (const std::string& b : t.blockers)
-              if (b != ctx_.problem.movable[r.object].name)
-                facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
-            if (reject(facts, stats_.iscrit)) return out;
-            if (!resampled_on_failure(g.symbolic(), r.object, r.to_slot) &&
-                reject({g.infeas(r.object, r.to_slot)}, stats_.infeas))
-              return out;
-            continue;
-          }
-          grasp = t.grasp;
-        }
-        ctx_.transfer_grasp[{r.object, r.from_slot, r.arm}] = grasp;
-        // The relaxed world in which the object was carried there.
-        world.poses[r.object] = *to;
-        world.present[r.object] = true;
-        carried[r.object] = r.to_slot;
-      }
+      if (r.kind == ActionRef::Kind::Move && check_move(p, r)) return p.out;
+      if (r.kind == ActionRef::Kind::MoveHolding && check_move_holding(p, r)) return p.out;
     }
   }
-  return out;
+  return p.out;
+}
+
+bool GeometricChecker::reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, long& counter) {
+  for (const auto& f : facts)
+    if (f && !p.s.test(*f)) p.out.facts_to_add.push_back(*f);
+  if (ctx_.log)
+    for (task::FactId f : p.out.facts_to_add)
+      std::fprintf(ctx_.log, "  learn %s\n", ctx_.geometry.task().fact_name(f).c_str());
+  if (p.out.facts_to_add.empty()) return false;
+  stats_.facts += static_cast<long>(p.out.facts_to_add.size());
+  if (ctx_.lemmas && keep_ && &counter == &stats_.iscrit)
+    for (task::FactId f : p.out.facts_to_add) ctx_.lemmas->learn(placement_, f);
+  p.out.accepted = false;
+  ++stats_.rejections;
+  ++counter;
+  return true;
+}
+
+// Objects in the way only where this relaxed plan carried them: their places are sampled again and the
+// check is redone.
+void GeometricChecker::resample(Pass& p, const std::vector<int>& misplaced) {
+  for (int b : misplaced) ctx_.slots.forget(b, p.carried[b]);
+  p.resampled = true;
+}
+
+bool GeometricChecker::check_move(Pass& p, const ActionRef& r) {
+  const TaskGeometry& g = ctx_.geometry;
+  const std::optional<Pose> at = ctx_.slots.pose(r.object, r.to_slot);
+  if (!at) return false;  // a slot nothing has been carried to yet: nothing to check
+  WorldView w = p.world;
+  w.poses[r.object] = *at;
+  w.present[r.object] = true;
+  clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
+  const reasoning::ReachAnswer ans = ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
+  if (ans.ok) return false;
+  if (ans.blockers.empty()) return reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach);
+  // Blockers where the state has them are critical; blockers only the relaxed plan carried there say that
+  // their new place is bad: it is sampled again.
+  std::vector<std::optional<task::FactId>> facts;
+  std::vector<int> misplaced;
+  for (const std::string& name : ans.blockers) {
+    const int b = ctx_.reasoner.object_index(name);
+    if (p.carried.find(b) == p.carried.end()) facts.push_back(g.iscrit(b, r.object, r.to_slot, r.arm));
+    else misplaced.push_back(b);
+  }
+  if (reject(p, facts, stats_.iscrit)) return true;
+  if (!misplaced.empty() && p.may_resample) {
+    resample(p, misplaced);
+    return true;
+  }
+  std::vector<std::optional<task::FactId>> infeas;
+  for (int b : misplaced) infeas.push_back(g.infeas(b, p.carried[b]));
+  return reject(p, infeas, stats_.infeas);  // nothing new to learn: let the search find out
+}
+
+bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
+  const TaskGeometry& g = ctx_.geometry;
+  const Pose from = ctx_.slots.pose(r.object, r.from_slot).value_or(p.world.poses[r.object]);
+  const std::optional<int> held = carried_grasp(p.real, p.d, r);
+  WorldView w = p.world;
+  w.poses[r.object] = from;
+  w.present[r.object] = !held.has_value();
+  clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
+  clear_zone(ctx_.problem, g.symbolic(), r.object, r.from_slot, w);
+  clear_stacked_on(g.symbolic(), ctx_.slots, r.object, r.to_slot, w);
+  if (!held) clear_known_blockers(g, p.s, r.object, r.from_slot, r.arm, w);
+  clear_known_blockers(g, p.s, r.object, r.to_slot, r.arm, w);
+  std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
+  if (!to && waits_for_bottom(g.symbolic(), ctx_.slots, r.object, r.to_slot)) return false;
+  int grasp = -1;
+  if (!to) {
+    bool placed = false;
+    std::set<std::string> blockers;
+    grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers);
+    if (grasp < 0) {
+      // In the way only where the relaxed plan carried them: an order the search has to find, not a fact
+      // about this arm; their places are sampled again, else nothing is learned.
+      std::vector<int> misplaced;
+      for (const std::string& name : blockers) {
+        const int b = ctx_.reasoner.object_index(name);
+        if (p.carried.count(b)) misplaced.push_back(b);
+      }
+      if (!misplaced.empty()) {
+        if (!p.may_resample) return false;
+        resample(p, misplaced);
+        return true;
+      }
+      // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
+      if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) return false;
+      return placed ? reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)
+                    : reject(p, {g.infeas(r.object, r.to_slot)}, stats_.infeas);
+    }
+    to = ctx_.slots.pose(r.object, r.to_slot);
+  } else {
+    reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
+    if (!t.ok && (held || resampled_on_failure(g.symbolic(), r.object, r.to_slot)) && p.d.slot[r.object] != r.to_slot) {
+      // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
+      t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);
+      t.ok = t.grasp >= 0;
+      if (t.ok) to = ctx_.slots.pose(r.object, r.to_slot);
+    }
+    if (!t.ok) {
+      std::vector<std::optional<task::FactId>> facts;
+      for (const std::string& b : t.blockers)
+        if (b != ctx_.problem.movable[r.object].name)
+          facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
+      if (reject(p, facts, stats_.iscrit)) return true;
+      return !resampled_on_failure(g.symbolic(), r.object, r.to_slot) &&
+             reject(p, {g.infeas(r.object, r.to_slot)}, stats_.infeas);
+    }
+    grasp = t.grasp;
+  }
+  ctx_.transfer_grasp[{r.object, r.from_slot, r.arm}] = grasp;
+  // The relaxed world in which the object was carried there.
+  p.world.poses[r.object] = *to;
+  p.world.present[r.object] = true;
+  p.carried[r.object] = r.to_slot;
+  return false;
 }
 
 }  // namespace htamp::tamp

@@ -6,8 +6,10 @@
 // for the movable objects in the way, else UnReach(arm, Q), or Infeas(Pos, o) when no placement works.
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "tamp/hybrid_context.h"
 #include "task/checked_heuristic.h"
@@ -28,8 +30,17 @@ class GeometricChecker : public task::RelaxedPlanChecker {
 
  private:
   static constexpr int kResamplePasses = 4;  // relaxed-plan checks redone after resampling bad slots
+  struct Pass;  // one walk over the relaxed plan: its relaxed world and the verdict being built
   task::RelaxedPlanCheck check_once(const task::State& s, const task::Evaluation& relaxed, bool may_resample,
                                     bool& resampled);
+  // Alg. 1 for one relaxed action. True: the walk stops here, with p's verdict.
+  bool check_move(Pass& p, const ActionRef& r);          // reachability
+  bool check_move_holding(Pass& p, const ActionRef& r);  // spatial, then manipulation
+  // Adds the facts not yet in the state; true (rejected) if there were any. `counter`: their kind's count in
+  // stats_ (&stats_.iscrit: they also go to the lemma store).
+  bool reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, long& counter);
+  // Forgets the slots the relaxed plan carried `misplaced` to, so that the caller samples them again.
+  void resample(Pass& p, const std::vector<int>& misplaced);
 
   HtampContext& ctx_;
   CheckerStats stats_;
