@@ -1,12 +1,12 @@
 #include "tamp/htamp_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/stacking_symbols.h"
 #include "task/checked_heuristic.h"
@@ -18,9 +18,6 @@
 namespace htamp::tamp {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 uint64_t trial_seed(uint64_t seed, int trial) {
   uint64_t h = seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(trial) * 0xBF58476D1CE4E5B9ull + 1;
@@ -222,18 +219,18 @@ std::vector<std::array<bool, 2>> arm_reach(const scene::Problem& problem, const 
 }
 
 HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotModel& robot, const HtampOptions& options) {
-  const auto t0 = Clock::now();
+  const Stopwatch total;
   HtampResult result;
   task::Deadline deadline(options.timeout);
 
   SymbolicOptions so;
   so.domain_file = options.domain_file;
   so.away_slots = options.away_slots;
-  const auto tg = Clock::now();
+  const Stopwatch grounding;
   so.region_reach = goal_region_reach(problem, robot);
   const std::vector<std::array<bool, 2>> reaches = arm_reach(problem, robot, options.motion);
   const SymbolicTask symbolic = build_symbolic_task(problem, reaches, so);
-  result.times.grounding = since(tg);
+  result.times.grounding = grounding.seconds();
   const TaskGeometry geometry(symbolic);
   const task::Task& task = symbolic.task;
   result.facts = task.num_facts();
@@ -255,7 +252,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     if (end == TrialEnd::Solved || end == TrialEnd::Timeout) break;
   }
   reasoners.report(result);
-  result.times.total = since(t0);
+  result.times.total = total.seconds();
   result.times.task = std::max(0.0, result.times.total - result.times.grounding - result.times.reasoning - result.times.motion);
   return result;
 }

@@ -1,10 +1,10 @@
 #include "tamp/lazy_motion.h"
 
-#include <chrono>
 #include <set>
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/stopwatch.h"
 #include "sim/path_timing.h"
 #include "sim/problem_hash.h"
 #include "task/successor.h"
@@ -116,9 +116,9 @@ std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free_uncached(co
   q.iteration_budget = settings_.iteration_budget;
   q.time_budget = settings_.time_budget;
   ++stats_.rrt_queries;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch rrt;
   const motion::MotionPlan p = planner.plan(q);
-  stats_.rrt_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stats_.rrt_seconds += rrt.seconds();
   stats_.rrt_iterations += p.stats.iterations;
   if (p.ok()) return p.path;
   ++stats_.rrt_failures;
