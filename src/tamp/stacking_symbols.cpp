@@ -13,6 +13,8 @@ namespace htamp::tamp {
 
 namespace {
 
+using ArmSet = std::array<bool, 2>;  // per arm
+
 std::string zone_symbol(const std::string& name) {
   std::string s = "z-";
   for (char c : name) {
@@ -41,6 +43,142 @@ bool region_allows_stacking(const scene::Problem& p, const scene::MovableObject&
   for (const scene::Region& r : p.regions)
     if (!r.stacking && scene::rests_on_region(bottom, r)) return false;
   return true;
+}
+
+// An OnTop slot to add: `top` on `bottom` standing at its slot `bottom_slot`.
+struct PendingStack {
+  int top, bottom, bottom_slot;
+};
+
+// Objects that start on another movable object: their initial slot is on top of it.
+std::string add_stacked_initial_slots(const scene::Problem& p, SymbolicTask& t) {
+  std::string init;
+  for (int i = 0; i < static_cast<int>(t.objects.size()); ++i) {
+    const int b = object_of(t, p.movable[i].support);
+    if (b < 0) continue;
+    Slot& s = t.objects[i].slots[0];
+    s.support = b;
+    s.support_slot = 0;
+    init += "        (stack-slot " + s.pos + ") (stack-pos " + s.pos + " " + t.objects[b].symbol + " " +
+            t.objects[b].slots[0].pos + ") (covered " + t.objects[b].symbol + ")\n";
+  }
+  return init;
+}
+
+// Zones: the shared areas; objects standing in one at the start fill it.
+std::string add_zones(const scene::Problem& p, SymbolicTask& t) {
+  std::string init;
+  for (const scene::Region& area : p.reach.both) t.zones.push_back(zone_symbol(area.name));
+  std::vector<bool> full(t.zones.size(), false);
+  for (int i = 0; i < static_cast<int>(t.objects.size()); ++i) {
+    const int z = zone_at(p, t, p.movable[i].pose.translation().head<2>());
+    if (z < 0) continue;
+    t.objects[i].slots[0].zone = z;
+    init += "        (in-zone " + t.objects[i].slots[0].pos + " " + t.zones[z] + ")";
+    if (!full[z]) init += " (zone-full " + t.zones[z] + ")";
+    init += "\n";
+    full[z] = true;
+  }
+  return init;
+}
+
+// Hand-over scenes: sets each goal slot's arms (those reaching the object in its region) and returns, per
+// object, the arms serving its goal slots.
+std::vector<ArmSet> set_goal_slot_arms(SymbolicTask& t, const std::vector<ArmSet>& reaches,
+                                       const SymbolicOptions& options) {
+  std::vector<ArmSet> goal_arms(t.objects.size(), ArmSet{false, false});
+  for (int i = 0; i < static_cast<int>(t.objects.size()); ++i)
+    for (Slot& s : t.objects[i].slots) {
+      if (s.kind != Slot::Kind::Goal) continue;
+      auto it = options.region_reach.find({i, s.region});
+      s.arms = it == options.region_reach.end() ? reaches[i] : it->second;
+      for (int a = 0; a < 2; ++a) goal_arms[i][a] = goal_arms[i][a] || (*s.arms)[a];
+    }
+  return goal_arms;
+}
+
+// The OnTop slots an `on` goal needs: one per reference slot of the bottom object (its goal slots, else its
+// start) whose region allows stacking. Throws InputError when there is none or the goal is malformed.
+std::vector<PendingStack> stacks_for(const scene::Problem& p, const SymbolicTask& t, const OnGoal& g) {
+  const int x = object_of(t, g.top), y = object_of(t, g.bottom);
+  if (x < 0 || y < 0) throw InputError(g.where, "htamp: goal names unknown object '" + (x < 0 ? g.top : g.bottom) + "'");
+  if (x == y) throw InputError(g.where, "htamp: an object cannot be stacked on itself");
+  if (!scene::stacking_allowed(p.movable[x], p.movable[y]))
+    throw InputError(g.where, "htamp: " + g.top + " may not be stacked on " + g.bottom +
+                                  " (big or heavy objects do not go on small or light ones)");
+  std::vector<int> refs;
+  for (size_t k = 1; k < t.objects[y].slots.size(); ++k)
+    if (t.objects[y].slots[k].kind == Slot::Kind::Goal) refs.push_back(static_cast<int>(k));
+  if (refs.empty()) refs.push_back(0);
+  std::vector<PendingStack> stacks;
+  for (int k : refs)
+    if (region_allows_stacking(p, p.movable[y], t.objects[y].slots[k])) stacks.push_back({x, y, k});
+  if (stacks.empty())
+    throw InputError(g.where, "htamp: nothing may be stacked on " + g.bottom + " where it stands or goes");
+  return stacks;
+}
+
+// Hand-over slots of object i, one per zone and reachable by both arms, and as many away slots again for the
+// arms that get it by the hand-over (to wait on their side); returns their init facts.
+std::string add_handover_slots(SymbolicTask& t, int i, const ArmSet& reach, int away_slots) {
+  std::string init;
+  ObjectSymbols& o = t.objects[i];
+  for (size_t z = 0; z < t.zones.size(); ++z) {
+    Slot h;
+    h.kind = Slot::Kind::Handover;
+    h.zone = static_cast<int>(z);
+    h.pos = "p-" + o.symbol + "-h" + std::to_string(o.slots.size());
+    h.arms = ArmSet{true, true};
+    init += "        (in-zone " + h.pos + " " + t.zones[z] + ")\n";
+    o.slots.push_back(h);
+  }
+  const ArmSet others{!reach[0], !reach[1]};
+  for (int k = 1; k <= away_slots; ++k) {
+    Slot a;
+    a.kind = Slot::Kind::Away;
+    a.pos = "p-" + o.symbol + "-a" + std::to_string(away_slots + k);
+    a.arms = others;
+    o.slots.push_back(a);
+  }
+  return init;
+}
+
+// Adds the OnTop slots, their arms being those serving the bottom's slot that may hold the top; returns
+// their init facts and appends per top object the goal (the disjunction of its OnTop slots).
+std::string add_on_top_slots(SymbolicTask& t, const std::vector<PendingStack>& stacks,
+                             const std::vector<ArmSet>& reaches, const std::vector<bool>& handover,
+                             std::vector<std::string>& goal_parts) {
+  std::string init;
+  std::map<int, std::vector<std::string>> alternatives;  // top object -> goal facts
+  std::vector<int> order;
+  for (const PendingStack& st : stacks) {
+    ObjectSymbols& top = t.objects[st.top];
+    const ObjectSymbols& bottom = t.objects[st.bottom];
+    Slot s;
+    s.kind = Slot::Kind::OnTop;
+    s.support = st.bottom;
+    s.support_slot = st.bottom_slot;
+    s.pos = "p-" + top.symbol + "-on-" + bottom.symbol + "-" + std::to_string(st.bottom_slot);
+    const ArmSet bottom_arms = bottom.slots[st.bottom_slot].arms.value_or(reaches[st.bottom]);
+    const ArmSet holders = handover[st.top] ? ArmSet{true, true} : reaches[st.top];
+    s.arms = both_and(bottom_arms, holders);
+    init += "        (stack-slot " + s.pos + ") (stack-pos " + s.pos + " " + bottom.symbol + " " +
+            bottom.slots[st.bottom_slot].pos + ")\n";
+    if (!alternatives.count(st.top)) order.push_back(st.top);
+    alternatives[st.top].push_back("(on-surface " + top.symbol + " " + s.pos + ")");
+    top.slots.push_back(s);
+  }
+  for (int x : order) {
+    const std::vector<std::string>& alt = alternatives[x];
+    if (alt.size() == 1) {
+      goal_parts.push_back(alt[0]);
+      continue;
+    }
+    std::string d = "(or";
+    for (const std::string& a : alt) d += " " + a;
+    goal_parts.push_back(d + ")");
+  }
+  return init;
 }
 
 }  // namespace
@@ -91,132 +229,37 @@ int zone_at(const scene::Problem& p, const SymbolicTask& t, const Eigen::Vector2
 std::string add_stacking_symbols(const scene::Problem& p, SymbolicTask& t, const std::vector<OnGoal>& on_goals,
                                  const std::vector<std::array<bool, 2>>& reaches, const SymbolicOptions& options,
                                  std::vector<std::string>& goal_parts) {
-  std::string init;
   const int n = static_cast<int>(t.objects.size());
-  // Objects that start on another movable object: their initial slot is on top of it.
-  for (int i = 0; i < n; ++i) {
-    const int b = object_of(t, p.movable[i].support);
-    if (b < 0) continue;
-    Slot& s = t.objects[i].slots[0];
-    s.support = b;
-    s.support_slot = 0;
-    init += "        (stack-slot " + s.pos + ") (stack-pos " + s.pos + " " + t.objects[b].symbol + " " +
-            t.objects[b].slots[0].pos + ") (covered " + t.objects[b].symbol + ")\n";
-  }
-
-  // Zones: the shared areas; objects standing in one at the start fill it.
-  for (const scene::Region& area : p.reach.both) t.zones.push_back(zone_symbol(area.name));
-  std::vector<bool> full(t.zones.size(), false);
-  for (int i = 0; i < n; ++i) {
-    const int z = zone_at(p, t, p.movable[i].pose.translation().head<2>());
-    if (z < 0) continue;
-    t.objects[i].slots[0].zone = z;
-    init += "        (in-zone " + t.objects[i].slots[0].pos + " " + t.zones[z] + ")";
-    if (!full[z]) init += " (zone-full " + t.zones[z] + ")";
-    init += "\n";
-    full[z] = true;
-  }
+  std::string init = add_stacked_initial_slots(p, t);
+  init += add_zones(p, t);
 
   // Which arms may ever hold each object: those reaching it, and both when it can be handed over.
   const bool handover_scene = !t.zones.empty();
-  std::vector<std::array<bool, 2>> goal_arms(n, std::array<bool, 2>{false, false});
-  if (handover_scene)
-    for (int i = 0; i < n; ++i)
-      for (Slot& s : t.objects[i].slots) {
-        if (s.kind != Slot::Kind::Goal) continue;
-        auto it = options.region_reach.find({i, s.region});
-        s.arms = it == options.region_reach.end() ? reaches[i] : it->second;
-        for (int a = 0; a < 2; ++a) goal_arms[i][a] = goal_arms[i][a] || (*s.arms)[a];
-      }
-
-  // `on` goals: one OnTop slot per reference slot of the bottom object (its goal slots, else its start).
-  struct Pending {
-    int top, bottom, bottom_slot;
-  };
-  std::vector<Pending> stacks;
-  for (const OnGoal& g : on_goals) {
-    const int x = object_of(t, g.top), y = object_of(t, g.bottom);
-    if (x < 0 || y < 0) throw InputError(g.where, "htamp: goal names unknown object '" + (x < 0 ? g.top : g.bottom) + "'");
-    if (x == y) throw InputError(g.where, "htamp: an object cannot be stacked on itself");
-    if (!scene::stacking_allowed(p.movable[x], p.movable[y]))
-      throw InputError(g.where, "htamp: " + g.top + " may not be stacked on " + g.bottom +
-                                    " (big or heavy objects do not go on small or light ones)");
-    std::vector<int> refs;
-    for (size_t k = 1; k < t.objects[y].slots.size(); ++k)
-      if (t.objects[y].slots[k].kind == Slot::Kind::Goal) refs.push_back(static_cast<int>(k));
-    if (refs.empty()) refs.push_back(0);
-    size_t before = stacks.size();
-    for (int k : refs)
-      if (region_allows_stacking(p, p.movable[y], t.objects[y].slots[k])) stacks.push_back({x, y, k});
-    if (stacks.size() == before)
-      throw InputError(g.where, "htamp: nothing may be stacked on " + g.bottom + " where it stands or goes");
-    for (size_t k = before; k < stacks.size(); ++k) {
-      const std::array<bool, 2> bottom_arms = t.objects[y].slots[stacks[k].bottom_slot].arms.value_or(reaches[y]);
-      for (int a = 0; a < 2; ++a) goal_arms[x][a] = goal_arms[x][a] || bottom_arms[a];
+  std::vector<ArmSet> goal_arms =
+      handover_scene ? set_goal_slot_arms(t, reaches, options) : std::vector<ArmSet>(n, ArmSet{false, false});
+  std::vector<PendingStack> stacks;
+  for (const OnGoal& g : on_goals)
+    for (const PendingStack& st : stacks_for(p, t, g)) {
+      stacks.push_back(st);
+      const ArmSet bottom_arms = t.objects[st.bottom].slots[st.bottom_slot].arms.value_or(reaches[st.bottom]);
+      for (int a = 0; a < 2; ++a) goal_arms[st.top][a] = goal_arms[st.top][a] || bottom_arms[a];
     }
-  }
 
-  // Hand-over slots for objects that the arms serving their goals do not reach at the start.
+  // Hand-over slots for objects that the arms serving their goals do not reach at the start; the goal slots
+  // of the others keep only the arms that also reach the object at the start.
   std::vector<bool> handover(n, false);
   for (int i = 0; i < n && handover_scene; ++i) {
     const bool needed = (goal_arms[i][0] && !reaches[i][0]) || (goal_arms[i][1] && !reaches[i][1]);
     if (!needed || !(reaches[i][0] || reaches[i][1])) continue;
     handover[i] = true;
-    for (size_t z = 0; z < t.zones.size(); ++z) {
-      Slot h;
-      h.kind = Slot::Kind::Handover;
-      h.zone = static_cast<int>(z);
-      h.pos = "p-" + t.objects[i].symbol + "-h" + std::to_string(t.objects[i].slots.size());
-      h.arms = std::array<bool, 2>{true, true};
-      init += "        (in-zone " + h.pos + " " + t.zones[z] + ")\n";
-      t.objects[i].slots.push_back(h);
-    }
-    // The arms that get it by the hand-over may put it out of the way too (to wait on their side): as
-    // many away slots again, theirs.
-    const std::array<bool, 2> others{!reaches[i][0], !reaches[i][1]};
-    for (int k = 1; k <= options.away_slots; ++k) {
-      Slot a;
-      a.kind = Slot::Kind::Away;
-      a.pos = "p-" + t.objects[i].symbol + "-a" + std::to_string(options.away_slots + k);
-      a.arms = others;
-      t.objects[i].slots.push_back(a);
-    }
+    init += add_handover_slots(t, i, reaches[i], options.away_slots);
   }
   if (handover_scene)
     for (int i = 0; i < n; ++i)
       for (Slot& s : t.objects[i].slots)
         if (s.kind == Slot::Kind::Goal && !handover[i]) s.arms = both_and(*s.arms, reaches[i]);
 
-  // The OnTop slots, their arms (those serving the bottom's slot that may hold the top) and the goal.
-  std::map<int, std::vector<std::string>> alternatives;  // top object -> goal facts
-  std::vector<int> order;
-  for (const Pending& st : stacks) {
-    ObjectSymbols& top = t.objects[st.top];
-    const ObjectSymbols& bottom = t.objects[st.bottom];
-    Slot s;
-    s.kind = Slot::Kind::OnTop;
-    s.support = st.bottom;
-    s.support_slot = st.bottom_slot;
-    s.pos = "p-" + top.symbol + "-on-" + bottom.symbol + "-" + std::to_string(st.bottom_slot);
-    const std::array<bool, 2> bottom_arms = bottom.slots[st.bottom_slot].arms.value_or(reaches[st.bottom]);
-    const std::array<bool, 2> holders = handover[st.top] ? std::array<bool, 2>{true, true} : reaches[st.top];
-    s.arms = both_and(bottom_arms, holders);
-    init += "        (stack-slot " + s.pos + ") (stack-pos " + s.pos + " " + bottom.symbol + " " +
-            bottom.slots[st.bottom_slot].pos + ")\n";
-    if (!alternatives.count(st.top)) order.push_back(st.top);
-    alternatives[st.top].push_back("(on-surface " + top.symbol + " " + s.pos + ")");
-    top.slots.push_back(s);
-  }
-  for (int x : order) {
-    const std::vector<std::string>& alt = alternatives[x];
-    if (alt.size() == 1) {
-      goal_parts.push_back(alt[0]);
-      continue;
-    }
-    std::string d = "(or";
-    for (const std::string& a : alt) d += " " + a;
-    goal_parts.push_back(d + ")");
-  }
+  init += add_on_top_slots(t, stacks, reaches, handover, goal_parts);
   return init;
 }
 

@@ -7,8 +7,81 @@
 namespace htamp::tamp {
 
 namespace {
+
 const char* kArm[2] = {"larm", "rarm"};
+
+// What each object, position and configuration symbol of the symbolic task stands for.
+struct SymbolMeanings {
+  std::map<std::string, ConfRef> confs;
+  std::map<std::string, std::pair<int, int>> positions;  // (object, slot)
+  std::map<std::string, int> objects;
+};
+
+SymbolMeanings symbol_meanings(const SymbolicTask& sym) {
+  SymbolMeanings m;
+  for (int o = 0; o < static_cast<int>(sym.objects.size()); ++o) {
+    m.objects[sym.objects[o].symbol] = o;
+    const auto& slots = sym.objects[o].slots;
+    for (int s = 0; s < static_cast<int>(slots.size()); ++s) {
+      m.positions[slots[s].pos] = {o, s};
+      for (int a = 0; a < 2; ++a)
+        if (!slots[s].conf[a].empty()) m.confs[slots[s].conf[a]] = ConfRef{o, s, a, false};
+    }
+  }
+  m.confs["home-l"] = ConfRef{-1, -1, 0, true};
+  m.confs["home-r"] = ConfRef{-1, -1, 1, true};
+  return m;
 }
+
+// The meaning of a ground action of the domain's schemas, read from its arguments.
+ActionRef action_ref(const task::Task& t, const task::GroundAction& ga, const SymbolMeanings& m) {
+  auto name = [&](int id) -> const std::string& { return t.object_names[id]; };
+  auto arm_of = [&](int id) { return name(id) == "larm" ? 0 : 1; };
+  auto slot_of = [&](int id) { return m.positions.at(name(id)).second; };
+  const std::string& schema = t.schema_names[ga.schema];
+  const auto& args = ga.args;
+  ActionRef r;
+  if (schema == "move") {
+    r.kind = ActionRef::Kind::Move;
+    r.arm = arm_of(args[0]);
+    const ConfRef c = m.confs.at(name(args[2]));
+    r.object = c.object;
+    r.to_slot = c.slot;
+  } else if (schema == "retreat") {
+    r.kind = ActionRef::Kind::Retreat;
+    r.arm = arm_of(args[0]);
+  } else if (schema == "pickup" || schema == "unstack") {  // unstack: pickup's parameters first
+    r.kind = ActionRef::Kind::Pickup;
+    r.arm = arm_of(args[0]);
+    r.object = m.objects.at(name(args[1]));
+    r.from_slot = slot_of(args[3]);
+  } else if (schema == "moveholding") {
+    r.kind = ActionRef::Kind::MoveHolding;
+    r.arm = arm_of(args[0]);
+    r.object = m.objects.at(name(args[1]));
+    r.from_slot = slot_of(args[4]);
+    r.to_slot = slot_of(args[5]);
+  } else if (schema == "putdown" || schema == "stack") {  // stack: putdown's parameters first
+    r.kind = ActionRef::Kind::PutDown;
+    r.arm = arm_of(args[0]);
+    r.object = m.objects.at(name(args[1]));
+    r.to_slot = slot_of(args[4]);
+  }
+  return r;
+}
+
+// One bit per fact, cleared for the dynamic (learned) facts and their complements.
+std::vector<uint64_t> static_fact_mask(const task::Task& t) {
+  std::vector<uint64_t> mask((t.num_facts() + 63) / 64, ~uint64_t{0});
+  for (task::FactId f = 0; f < t.num_facts(); ++f) {
+    const task::Fact& fact = t.facts[f];
+    const bool dyn = fact.dynamic || (fact.is_complement && fact.complement >= 0 && t.facts[fact.complement].dynamic);
+    if (dyn) mask[f >> 6] &= ~(uint64_t{1} << (f & 63));
+  }
+  return mask;
+}
+
+}  // namespace
 
 std::optional<task::FactId> TaskGeometry::find(const std::string& predicate, const std::vector<std::string>& args) const {
   return sym_.task.find_fact(predicate, args);
@@ -16,60 +89,16 @@ std::optional<task::FactId> TaskGeometry::find(const std::string& predicate, con
 
 TaskGeometry::TaskGeometry(const SymbolicTask& symbolic) : sym_(symbolic) {
   const task::Task& t = sym_.task;
-  // Symbol name -> meaning.
-  std::map<std::string, ConfRef> confs;
-  std::map<std::string, std::pair<int, int>> positions;
-  std::map<std::string, int> objects;
-  for (int o = 0; o < num_objects(); ++o) {
-    objects[sym_.objects[o].symbol] = o;
-    const auto& slots = sym_.objects[o].slots;
-    for (int s = 0; s < static_cast<int>(slots.size()); ++s) {
-      positions[slots[s].pos] = {o, s};
-      for (int a = 0; a < 2; ++a)
-        if (!slots[s].conf[a].empty()) confs[slots[s].conf[a]] = ConfRef{o, s, a, false};
-    }
-  }
-  confs["home-l"] = ConfRef{-1, -1, 0, true};
-  confs["home-r"] = ConfRef{-1, -1, 1, true};
-  auto name = [&](int id) -> const std::string& { return t.object_names[id]; };
-  auto arm_of = [&](int id) { return name(id) == "larm" ? 0 : 1; };
-
+  const SymbolMeanings meanings = symbol_meanings(sym_);
   actions_.resize(t.actions.size());
-  for (task::ActionId a = 0; a < t.num_actions(); ++a) {
-    const task::GroundAction& ga = t.actions[a];
-    if (ga.schema < 0) continue;
-    const std::string& schema = t.schema_names[ga.schema];
-    ActionRef r;
-    const auto& args = ga.args;
-    if (schema == "move") {
-      r.kind = ActionRef::Kind::Move;
-      r.arm = arm_of(args[0]);
-      const ConfRef c = confs.at(name(args[2]));
-      r.object = c.object;
-      r.to_slot = c.slot;
-    } else if (schema == "retreat") {
-      r.kind = ActionRef::Kind::Retreat;
-      r.arm = arm_of(args[0]);
-    } else if (schema == "pickup" || schema == "unstack") {  // unstack: pickup's parameters first
-      r.kind = ActionRef::Kind::Pickup;
-      r.arm = arm_of(args[0]);
-      r.object = objects.at(name(args[1]));
-      r.from_slot = positions.at(name(args[3])).second;
-    } else if (schema == "moveholding") {
-      r.kind = ActionRef::Kind::MoveHolding;
-      r.arm = arm_of(args[0]);
-      r.object = objects.at(name(args[1]));
-      r.from_slot = positions.at(name(args[4])).second;
-      r.to_slot = positions.at(name(args[5])).second;
-    } else if (schema == "putdown" || schema == "stack") {  // stack: putdown's parameters first
-      r.kind = ActionRef::Kind::PutDown;
-      r.arm = arm_of(args[0]);
-      r.object = objects.at(name(args[1]));
-      r.to_slot = positions.at(name(args[4])).second;
-    }
-    actions_[a] = r;
-  }
+  for (task::ActionId a = 0; a < t.num_actions(); ++a)
+    if (t.actions[a].schema >= 0) actions_[a] = action_ref(t, t.actions[a], meanings);
+  index_slot_facts();
+  at_home_ = {find("at", {"larm", "home-l"}).value_or(-1), find("at", {"rarm", "home-r"}).value_or(-1)};
+  mask_ = static_fact_mask(t);
+}
 
+void TaskGeometry::index_slot_facts() {
   on_surface_.resize(num_objects());
   holding_.resize(num_objects());
   at_.resize(num_objects());
@@ -91,14 +120,6 @@ TaskGeometry::TaskGeometry(const SymbolicTask& symbolic) : sym_(symbolic) {
       at_[o].push_back(at);
       crit_[o].push_back(crit);
     }
-  }
-  at_home_ = {find("at", {"larm", "home-l"}).value_or(-1), find("at", {"rarm", "home-r"}).value_or(-1)};
-
-  mask_.assign((t.num_facts() + 63) / 64, ~uint64_t{0});
-  for (task::FactId f = 0; f < t.num_facts(); ++f) {
-    const task::Fact& fact = t.facts[f];
-    const bool dyn = fact.dynamic || (fact.is_complement && fact.complement >= 0 && t.facts[fact.complement].dynamic);
-    if (dyn) mask_[f >> 6] &= ~(uint64_t{1} << (f & 63));
   }
 }
 

@@ -60,6 +60,7 @@ class TaskGeometry {
 
  private:
   std::optional<task::FactId> find(const std::string& predicate, const std::vector<std::string>& args) const;
+  void index_slot_facts();  // on_surface_, holding_, at_, crit_ from the task's facts
 
   const SymbolicTask& sym_;
   std::vector<ActionRef> actions_;
