@@ -5,7 +5,6 @@
 // Poses are world frame, metres; quaternions (w, x, y, z); joint values radians in chain order ABB 1,2,7,3,4,5,6.
 // "--" ends the options so that negative numbers are read as values.
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -16,6 +15,7 @@
 
 #include "cli/command.h"
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "geometry/ik.h"
 #include "geometry/model_paths.h"
 
@@ -148,9 +148,9 @@ void run_bench_ik(const BenchIkArgs& a, CommandContext& ctx) {
     geometry::IkRequest r;
     r.target = s.kinematics().tcp(q);
     r.seed = a.seed + static_cast<uint64_t>(i);
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     const geometry::IkResult res = s.solve(r);
-    micros.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    micros.push_back(1e6 * watch.seconds());
     attempts.push_back(res.attempts);
     if (!res.ok()) continue;
     ++solved;
@@ -163,12 +163,12 @@ void run_bench_ik(const BenchIkArgs& a, CommandContext& ctx) {
   ArmConfig q = ArmConfig::Zero();
   double sink = 0;
   const int fk_calls = 200000;
-  const auto f0 = std::chrono::steady_clock::now();
+  const Stopwatch fk_watch;
   for (int i = 0; i < fk_calls; ++i) {
     q[i % geometry::kArmDof] += 1e-6;
     sink += kin.tcp(q).translation().x();
   }
-  const double fk_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - f0).count() / fk_calls;
+  const double fk_ns = 1e9 * fk_watch.seconds() / fk_calls;
   json out = {{"poses", a.count},
               {"seed", a.seed},
               {"solved", solved},

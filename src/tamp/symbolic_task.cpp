@@ -1,11 +1,11 @@
 #include "tamp/symbolic_task.h"
 
 #include <cctype>
-#include <chrono>
 #include <set>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "pddl/parser.h"
 #include "task/grounding.h"
 #include "tamp/stacking_symbols.h"
@@ -205,11 +205,11 @@ void parse_and_ground(const scene::Problem& p, const SymbolicOptions& options, S
   const std::string domain_file = options.domain_file.empty() ? default_domain_file() : options.domain_file;
   t.domain = pddl::read_domain_file(domain_file);
   t.problem = pddl::parse_problem(t.problem_text, p.name + ".pddl", t.domain);
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch grounding;
   task::GroundingOptions g;
   g.dynamic_predicates = {"iscrit", "unreach", "infeas"};
   t.task = task::ground(t.domain, t.problem, g);
-  t.ground_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.ground_seconds = grounding.seconds();
 }
 
 }  // namespace
