@@ -10,7 +10,7 @@ target_link_libraries(fuzz_pddl PRIVATE htamp_pddl)
 add_executable(fuzz_problem_yaml problem_yaml_fuzz.cpp)
 target_link_libraries(fuzz_problem_yaml PRIVATE htamp_scene)
 
-add_executable(fuzz_plan_json plan_json_fuzz.cpp ${HTAMP_SRC}/sim/plan_json.cpp ${HTAMP_SRC}/sim/plan.cpp)
+add_executable(fuzz_plan_json plan_json_fuzz.cpp ${HTAMP_SRC}/plan/plan_json.cpp ${HTAMP_SRC}/plan/plan.cpp)
 target_link_libraries(fuzz_plan_json PRIVATE htamp_core nlohmann_json::nlohmann_json)
 
 add_executable(fuzz_experiment experiment_fuzz.cpp ${HTAMP_SRC}/harness/experiment.cpp

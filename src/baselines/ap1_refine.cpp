@@ -111,7 +111,7 @@ Ap1Result solve_ap1(const scene::Problem& problem, const geometry::RobotModel& r
         break;
       }
       std::vector<std::string> names;
-      std::optional<sim::HybridPlan> plan = tamp::replay_hybrid_plan(problem, task, validator, start, refined, &names);
+      std::optional<plan::HybridPlan> plan = tamp::replay_hybrid_plan(problem, task, validator, start, refined, &names);
       if (!plan) {
         result.message = "restart " + std::to_string(restart + 1) + ": the plan has a transition without motions";
         break;

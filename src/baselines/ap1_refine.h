@@ -39,7 +39,7 @@ struct Ap1Result {
   PlannerOutcome::Status status = PlannerOutcome::Status::NoPlan;
   std::string message;
   std::vector<std::string> plan;  // symbolic actions
-  sim::HybridPlan hybrid;
+  plan::HybridPlan hybrid;
   PlannerTimes times;
   int restarts = 0;            // restarts after the first attempt
   int replans = 0;             // task re-plans after refinement failures, over all restarts

@@ -17,7 +17,7 @@
 #include "scene/grasps.h"
 #include "scene/random.h"
 #include "sim/executor.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 #include "sim/verdict.h"
 
 namespace htamp::baselines {
@@ -166,7 +166,7 @@ class Ap2Search {
     const sim::ResolvedArm& ra = propagator_.robot().arm[options_.propagator.arm];
     std::vector<double> from(7);
     for (int j = 0; j < 7; ++j) from[j] = d->qpos[ra.qpos[j]];
-    sim::HybridPlan plan;
+    plan::HybridPlan plan;
     plan.steps = grasp_and_lift(from, lift);
     sim::ExecutionOptions exec;
     exec.settle_time = 0.3;
@@ -178,18 +178,18 @@ class Ap2Search {
   }
 
   // Close on the target, lift along `from` -> `lift` in 1 s, hold.
-  std::vector<sim::PlanStep> grasp_and_lift(const std::vector<double>& from, const std::array<double, 7>& lift) const {
+  std::vector<plan::PlanStep> grasp_and_lift(const std::vector<double>& from, const std::array<double, 7>& lift) const {
     const int a = options_.propagator.arm;
-    const sim::PlanArm arm = a == 0 ? sim::PlanArm::Left : sim::PlanArm::Right;
+    const plan::PlanArm arm = a == 0 ? plan::PlanArm::Left : plan::PlanArm::Right;
     const std::string who = std::string(kArmName[a]) + " " + target_->name;
-    std::vector<sim::PlanStep> steps;
-    sim::PlanStep close = sim::gripper_step(arm, sim::GripperCommand::Close, std::nullopt, 0.6);
+    std::vector<plan::PlanStep> steps;
+    plan::PlanStep close = plan::gripper_step(arm, plan::GripperCommand::Close, std::nullopt, 0.6);
     close.object = target_->name;
     close.action = "(grasp " + who + ")";
     close.action_index = 1;
     steps.push_back(close);
-    sim::PlanStep up;
-    up.kind = sim::StepKind::Trajectory;
+    plan::PlanStep up;
+    up.kind = plan::StepKind::Trajectory;
     up.arm = arm;
     up.object = target_->name;
     up.times = {0.0, 1.0};
@@ -449,7 +449,7 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
     }
     std::vector<const double*> rows;
     for (const auto& k : knots) rows.push_back(k.data());
-    sim::PlanStep reach = knots_to_trajectory(prop, rows);
+    plan::PlanStep reach = knots_to_trajectory(prop, rows);
     reach.action = "(push-reach " + std::string(kArmName[arm]) + " " + target + ")";
     reach.action_index = 0;
     result.reach_time = reach.end_time();
@@ -462,18 +462,18 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
     }
     const std::vector<double> last(knots.back().begin() + StateLayout::kKnot,
                                    knots.back().begin() + StateLayout::kKnot + 7);
-    result.hybrid.problem = {problem.name, sim::problem_hash(problem)};
+    result.hybrid.problem = {problem.name, plan::problem_hash(problem)};
     result.hybrid.initial = prop.plan_initial();
     result.hybrid.steps.push_back(reach);
-    for (sim::PlanStep& s : search.grasp_and_lift(last, search.lift_config(knots.back().data())))
+    for (plan::PlanStep& s : search.grasp_and_lift(last, search.lift_config(knots.back().data())))
       result.hybrid.steps.push_back(std::move(s));
-    sim::PlanStep hold;
-    hold.kind = sim::StepKind::Wait;
+    plan::PlanStep hold;
+    hold.kind = plan::StepKind::Wait;
     hold.duration = 0.3;
     hold.action = result.hybrid.steps.back().action;
     hold.action_index = 2;
     result.hybrid.steps.push_back(hold);
-    for (const sim::PlanStep& s : result.hybrid.steps)
+    for (const plan::PlanStep& s : result.hybrid.steps)
       if (result.plan.empty() || result.plan.back() != s.action) result.plan.push_back(s.action);
     result.status = Ap2Result::Status::Solved;
   } else {

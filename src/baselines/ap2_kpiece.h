@@ -15,7 +15,7 @@
 #include "baselines/mujoco_propagator.h"
 #include "baselines/planner.h"
 #include "scene/problem.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "sim/verdict.h"
 
 namespace htamp::baselines {
@@ -41,7 +41,7 @@ struct Ap2Result {
   Status status = Status::NoPlan;
   std::string message;
   std::vector<std::string> plan;    // symbolic summary: the push-and-reach motion, the grasp and lift
-  sim::HybridPlan hybrid;
+  plan::HybridPlan hybrid;
   int arm = 1;
   long propagations = 0;            // propagation steps spent (tree growth and grasp tests)
   long grasp_tests = 0;             // states where closing and lifting was tried in physics

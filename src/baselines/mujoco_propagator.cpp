@@ -42,8 +42,8 @@ double MujocoPropagator::knot_time(long steps) const {
   return steps == 0 ? 0.0 : (static_cast<double>(steps) + 0.5) * scene_.model->opt.timestep;
 }
 
-sim::PlanInitial MujocoPropagator::plan_initial() const {
-  sim::PlanInitial init;
+plan::PlanInitial MujocoPropagator::plan_initial() const {
+  plan::PlanInitial init;
   init.gripper[options_.arm] = options_.start_opening;
   return init;
 }
@@ -54,7 +54,7 @@ std::vector<double> MujocoPropagator::start_state() {
   mj_resetData(m, d);
   sim::apply_robot_start(m, d, problem_, binding_);
   // The executor's own start: an empty plan with this initial, no settling.
-  sim::HybridPlan empty;
+  plan::HybridPlan empty;
   empty.initial = plan_initial();
   sim::ExecutionOptions exec;
   exec.settle_time = 0;
@@ -172,10 +172,10 @@ void MujocoPropagator::propagate(const double* from, const double* qdot, double*
   store(d, k1, p1, valid, to);
 }
 
-sim::PlanStep knots_to_trajectory(const MujocoPropagator& propagator, const std::vector<const double*>& states) {
-  sim::PlanStep step;
-  step.kind = sim::StepKind::Trajectory;
-  step.arm = propagator.options().arm == 0 ? sim::PlanArm::Left : sim::PlanArm::Right;
+plan::PlanStep knots_to_trajectory(const MujocoPropagator& propagator, const std::vector<const double*>& states) {
+  plan::PlanStep step;
+  step.kind = plan::StepKind::Trajectory;
+  step.arm = propagator.options().arm == 0 ? plan::PlanArm::Left : plan::PlanArm::Right;
   for (const double* s : states) {
     step.times.push_back(propagator.knot_time(std::lround(s[StateLayout::kSteps])));
     step.positions.emplace_back(s + StateLayout::kKnot, s + StateLayout::kKnot + 7);

@@ -12,7 +12,7 @@
 
 #include "scene/problem.h"
 #include "sim/mujoco_handle.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "sim/robot_binding.h"
 #include "sim/scene_builder.h"
 
@@ -60,7 +60,7 @@ class MujocoPropagator {
   // The executor's state at the start of plan_initial() (the problem's start, the planning arm open).
   std::vector<double> start_state();
   // The hybrid plan's start: robot at the problem's start, the planning arm's fingers at start_opening.
-  sim::PlanInitial plan_initial() const;
+  plan::PlanInitial plan_initial() const;
 
   // One propagation step from `from` with arm joint velocities `qdot` (7, rad/s) into `to` (may alias).
   void propagate(const double* from, const double* qdot, double* to);
@@ -92,6 +92,6 @@ class MujocoPropagator {
 };
 
 // The planning arm's setpoint knots of consecutive states as one trajectory step of a hybrid plan.
-sim::PlanStep knots_to_trajectory(const MujocoPropagator& propagator, const std::vector<const double*>& states);
+plan::PlanStep knots_to_trajectory(const MujocoPropagator& propagator, const std::vector<const double*>& states);
 
 }  // namespace htamp::baselines

@@ -12,15 +12,15 @@
 namespace htamp::baselines {
 namespace {
 
-int objects_named(const sim::HybridPlan& plan) {
+int objects_named(const plan::HybridPlan& plan) {
   std::set<std::string> names;
-  for (const sim::PlanStep& s : plan.steps)
+  for (const plan::PlanStep& s : plan.steps)
     if (!s.object.empty()) names.insert(s.object);
   return static_cast<int>(names.size());
 }
 
 // The counters of a planner that picks and places (HTAMP, Ap1): every one it has.
-PlannerCounters pick_place_counters(const sim::HybridPlan& plan, int replans, long motion_calls, long evaluations,
+PlannerCounters pick_place_counters(const plan::HybridPlan& plan, int replans, long motion_calls, long evaluations,
                                     long facts) {
   PlannerCounters c;
   c.objects_moved = objects_named(plan);

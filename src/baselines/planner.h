@@ -13,7 +13,7 @@
 
 #include "reasoning/reachability.h"
 #include "scene/problem.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "sim/verdict.h"
 
 namespace htamp::baselines {
@@ -43,7 +43,7 @@ struct PlannerOutcome {
   Status status = Status::NoPlan;
   std::string message;
   std::vector<std::string> plan;   // symbolic actions
-  sim::HybridPlan hybrid;
+  plan::HybridPlan hybrid;
   PlannerTimes times;
   PlannerCounters counters;
   std::string details;             // one line of planner-specific statistics

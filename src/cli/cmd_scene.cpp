@@ -8,13 +8,14 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "geometry/model_paths.h"
+#include "harness/witnessed_clutter.h"
 #include "geometry/robot_model.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "scene/robot_check.h"
 #include "scene/summary.h"
 #include "motion/ompl_logging.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "tamp/clutter_witness.h"
 
 namespace htamp::cli {
@@ -91,10 +92,10 @@ void register_scene_commands(CLI::App& app, CommandContext& ctx) {
     motion::quiet_ompl_logging();
     const Stopwatch watch;
     const geometry::RobotModel model = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-    const tamp::WitnessedClutter w = tamp::generate_witnessed_clutter(params, model, tamp::witnessed_clutter_options());
+    const tamp::WitnessedClutter w = tamp::generate_witnessed_clutter(params, model, harness::witnessed_clutter_options());
     const double seconds = watch.seconds();
     write_text(clutter_options->output, scene::write_problem_yaml(w.scene.problem));
-    if (!clutter_options->witness.empty()) sim::write_plan_file(w.witness.plan, clutter_options->witness);
+    if (!clutter_options->witness.empty()) plan::write_plan_file(w.witness.plan, clutter_options->witness);
     if (!clutter_options->summary.empty()) write_text(clutter_options->summary, witness_summary(w, seconds).dump(2) + "\n");
     ctx.exit_code = kOk;
   });

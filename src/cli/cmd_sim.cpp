@@ -18,10 +18,10 @@
 #include "geometry/robot_model.h"
 #include "sim/pick_place.h"
 #include "sim/rrt_free_motion.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 
 namespace htamp::cli {
 namespace {
@@ -120,7 +120,7 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
   args->rec.add_to(cmd);
   cmd->callback([args, &ctx]() {
     const scene::Problem problem = scene::load_problem_file(args->problem);
-    const sim::HybridPlan plan = sim::read_plan_file(args->plan);
+    const plan::HybridPlan plan = plan::read_plan_file(args->plan);
     sim::RunOptions options = args->physics.options();
     std::optional<sim::MonitorWithModel> watch;  // the robot model is read only when monitoring
     if (args->monitor) {
@@ -229,7 +229,7 @@ void register_pick_place(CLI::App& app, CommandContext& ctx) {
       ctx.exit_code = kNegative;
       return;
     }
-    if (!args->plan_out.empty()) sim::write_plan_file(run.script.plan, args->plan_out);
+    if (!args->plan_out.empty()) plan::write_plan_file(run.script.plan, args->plan_out);
     print_verdict(run.verdict, args->verdict);
     ctx.exit_code = run.verdict.success() ? kOk : kNegative;
   });
@@ -335,8 +335,8 @@ void register_bench(CLI::App& app, CommandContext& ctx) {
     sim::PlanRunner runner(problem, ro);
     // The robot holds its start posture while every object rests on the table: contacts of the whole
     // scene are computed every step, the executor's controller runs as in a plan.
-    sim::HybridPlan still;
-    still.problem = {problem.name, sim::problem_hash(problem)};
+    plan::HybridPlan still;
+    still.problem = {problem.name, plan::problem_hash(problem)};
     WallAndCpu physics;
     const sim::Verdict v = runner.run(still, "bench");
     const double phys_wall = physics.wall(), phys_cpu = physics.cpu();

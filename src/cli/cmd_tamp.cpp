@@ -22,7 +22,7 @@
 #include "reasoning/reasoner.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
 
@@ -30,7 +30,7 @@ namespace htamp::cli {
 namespace {
 
 // Runs the plan in MuJoCo, prints the verdict; true when it succeeds.
-bool execute_and_judge(const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& label,
+bool execute_and_judge(const scene::Problem& problem, const plan::HybridPlan& plan, const std::string& label,
                        const sim::VerdictThresholds& thresholds, bool weld, bool monitor) {
   sim::RunOptions ro;
   ro.execution.weld_grasps = weld;
@@ -184,7 +184,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     }
     std::printf("plan (%zu actions, %.1f s of motion):\n", r.plan.size(), r.hybrid.duration());
     for (size_t i = 0; i < r.plan.size(); ++i) std::printf("  %2zu %s\n", i, r.plan[i].c_str());
-    if (!args->out.empty()) sim::write_plan_file(r.hybrid, args->out);
+    if (!args->out.empty()) plan::write_plan_file(r.hybrid, args->out);
     ctx.exit_code = kOk;
     if (args->execute &&
         !execute_and_judge(problem, r.hybrid, std::string(planner->name()) + " plan", r.thresholds, args->weld,

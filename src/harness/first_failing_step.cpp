@@ -6,12 +6,12 @@
 
 namespace htamp::harness {
 
-FirstFailingStep::FirstFailingStep(const sim::HybridPlan& plan, const scene::Problem& problem,
+FirstFailingStep::FirstFailingStep(const plan::HybridPlan& plan, const scene::Problem& problem,
                                    const sim::SceneIndex& index, const sim::VerdictThresholds& thresholds,
                                    sim::ExecutionObserver* inner)
     : index_(index), thresholds_(thresholds), inner_(inner) {
   std::set<std::string> named;
-  for (const sim::PlanStep& s : plan.steps)
+  for (const plan::PlanStep& s : plan.steps)
     if (!s.object.empty()) named.insert(s.object);
   for (const auto& o : problem.movable) {
     names_.push_back(o.name);

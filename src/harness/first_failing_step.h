@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sim/executor.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "sim/scene_builder.h"
 #include "sim/verdict.h"
 
@@ -15,7 +15,7 @@ namespace htamp::harness {
 class FirstFailingStep : public sim::ExecutionObserver {
  public:
   // Calls are passed on to `inner` (e.g. a frame recorder) when given.
-  FirstFailingStep(const sim::HybridPlan& plan, const scene::Problem& problem, const sim::SceneIndex& index,
+  FirstFailingStep(const plan::HybridPlan& plan, const scene::Problem& problem, const sim::SceneIndex& index,
                    const sim::VerdictThresholds& thresholds, sim::ExecutionObserver* inner);
 
   void on_start(const mjModel* m, mjData* d) override;

@@ -25,11 +25,12 @@
 #include "harness/progress.h"
 #include "harness/report.h"
 #include "harness/report_files.h"
+#include "harness/witnessed_clutter.h"
 #include "render/frame_recorder.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "sim/pick_place.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
 #include "tamp/clutter_witness.h"
@@ -81,7 +82,7 @@ scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const ge
     // The benchmark's witnessed scenes (the ones `htamp generate clutter --witness` writes).
     scene::Problem p;
     try {
-      p = tamp::generate_witnessed_clutter(params, robot, tamp::witnessed_clutter_options()).scene.problem;
+      p = tamp::generate_witnessed_clutter(params, robot, witnessed_clutter_options()).scene.problem;
     } catch (const InputError& e) {
       if (refused.empty()) throw;
       write_file_atomically(refused, e.what());
@@ -111,7 +112,7 @@ render::RecordingOptions media_options(const scene::Problem& problem, const std:
   return o;
 }
 
-void execute(const Experiment& e, const scene::Problem& problem, const sim::HybridPlan& plan, const std::string& stem,
+void execute(const Experiment& e, const scene::Problem& problem, const plan::HybridPlan& plan, const std::string& stem,
              const std::string& out_dir, const sim::VerdictThresholds& thresholds, const geometry::RobotModel& robot,
              RunRecord& r) {
   const bool record_all = e.media == Media::All && !out_dir.empty();
@@ -208,7 +209,7 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     r.message = result.message;
     const bool solved = result.status == baselines::PlannerOutcome::Status::Solved;
     const std::vector<std::string>& plan = result.plan;  // symbolic actions
-    const sim::HybridPlan& hybrid = result.hybrid;
+    const plan::HybridPlan& hybrid = result.hybrid;
     const sim::VerdictThresholds& thresholds = result.thresholds;
     if (!solved) return r;
     r.plan_length = static_cast<int>(plan.size());
@@ -217,7 +218,7 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     if (!out_dir.empty()) {
       fs::create_directories(fs::path(out_dir) / "plans");
       const fs::path file = fs::path(out_dir) / "plans" / (stem + ".json");
-      sim::write_plan_file(hybrid, file.string() + ".tmp");
+      plan::write_plan_file(hybrid, file.string() + ".tmp");
       fs::rename(file.string() + ".tmp", file);
     }
     if (!e.execute) {

@@ -7,7 +7,7 @@ endif()
 add_library(htamp_sim STATIC ${HTAMP_SIM_SOURCES})
 target_include_directories(htamp_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(htamp_sim
-  PUBLIC htamp_core htamp_geometry htamp_scene mujoco::mujoco Eigen3::Eigen
+  PUBLIC htamp_core htamp_geometry htamp_scene htamp_plan mujoco::mujoco Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json)
 if(TARGET htamp_motion)
   target_link_libraries(htamp_sim PUBLIC htamp_motion)

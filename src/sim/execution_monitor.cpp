@@ -13,7 +13,7 @@ using geometry::Pose;
 
 namespace {
 
-int arm_of(PlanArm a) { return a == PlanArm::Right ? 1 : 0; }
+int arm_of(plan::PlanArm a) { return a == plan::PlanArm::Right ? 1 : 0; }
 
 geometry::ArmConfig row_config(const std::vector<double>& row, int offset) {
   geometry::ArmConfig q;
@@ -37,12 +37,12 @@ double tilt(const Pose& p) { return std::acos(std::clamp(p.linear()(2, 2), -1.0,
 // Nearest step from `from` (exclusive) in `direction` (-1: back, +1: on) that is a one-arm trajectory of
 // `arm`, or -1; stops at a two-arm trajectory and at that arm's other grasp events (a close, or an opening
 // that releases an object).
-int nearest_trajectory(const std::vector<PlanStep>& steps, int from, int arm, int direction) {
+int nearest_trajectory(const std::vector<plan::PlanStep>& steps, int from, int arm, int direction) {
   for (int i = from + direction; i >= 0 && i < static_cast<int>(steps.size()); i += direction) {
-    const PlanStep& s = steps[i];
-    if (s.kind == StepKind::Trajectory && s.arm == PlanArm::Both) return -1;
-    if (s.kind == StepKind::Trajectory && arm_of(s.arm) == arm) return i;
-    if (s.kind == StepKind::Gripper && arm_of(s.arm) == arm && !s.object.empty()) return -1;
+    const plan::PlanStep& s = steps[i];
+    if (s.kind == plan::StepKind::Trajectory && s.arm == plan::PlanArm::Both) return -1;
+    if (s.kind == plan::StepKind::Trajectory && arm_of(s.arm) == arm) return i;
+    if (s.kind == plan::StepKind::Gripper && arm_of(s.arm) == arm && !s.object.empty()) return -1;
   }
   return -1;
 }
@@ -50,7 +50,7 @@ int nearest_trajectory(const std::vector<PlanStep>& steps, int from, int arm, in
 }  // namespace
 
 ExecutionMonitor::ExecutionMonitor(const geometry::RobotModel& robot, const scene::Problem& problem,
-                                   const HybridPlan& plan, MonitorOptions options)
+                                   const plan::HybridPlan& plan, MonitorOptions options)
     : options_(options), ik_{geometry::IkSolver(robot, geometry::Arm::Left), geometry::IkSolver(robot, geometry::Arm::Right)} {
   event_at_step_.assign(plan.steps.size(), -1);
   const RobotBinding binding = yumi_binding();
@@ -78,17 +78,17 @@ ExecutionMonitor::ExecutionMonitor(const geometry::RobotModel& robot, const scen
   } held[2];
   const int n = static_cast<int>(plan.steps.size());
   for (int i = 0; i < n; ++i) {
-    const PlanStep& s = plan.steps[i];
-    if (s.kind == StepKind::Trajectory && !s.positions.empty()) {
+    const plan::PlanStep& s = plan.steps[i];
+    if (s.kind == plan::StepKind::Trajectory && !s.positions.empty()) {
       const std::vector<double>& last = s.positions.back();
-      if (s.arm == PlanArm::Both) {
+      if (s.arm == plan::PlanArm::Both) {
         if (last.size() == 2 * geometry::kArmDof) q[0] = row_config(last, 0), q[1] = row_config(last, geometry::kArmDof);
       } else if (last.size() == geometry::kArmDof) {
         q[arm_of(s.arm)] = row_config(last, 0);
       }
       continue;
     }
-    if (s.kind != StepKind::Gripper || s.object.empty()) continue;
+    if (s.kind != plan::StepKind::Gripper || s.object.empty()) continue;
     const int a = arm_of(s.arm);
     const int o = object_index(s.object);
     if (o < 0) continue;
@@ -97,7 +97,7 @@ ExecutionMonitor::ExecutionMonitor(const geometry::RobotModel& robot, const scen
     e.arm = a;
     e.object = s.object;
     e.turns = problem.movable[o].shape != scene::ShapeKind::Cylinder;
-    if (s.command == GripperCommand::Close) {
+    if (s.command == plan::GripperCommand::Close) {
       held[a] = {o, hand.inverse() * at[o]};
       e.planned_object = at[o];
       e.before = nearest_trajectory(plan.steps, i, a, -1);
@@ -122,8 +122,8 @@ ExecutionMonitor::ExecutionMonitor(const geometry::RobotModel& robot, const scen
   if (events_.empty() && unwatched_.empty()) unwatched_ = "the plan has no pick or place to watch";
 }
 
-std::string ExecutionMonitor::correct(PlanStep& step, int arm, const Pose& c, bool lead_in, bool fade_out) const {
-  if (step.kind != StepKind::Trajectory || step.arm == PlanArm::Both || step.positions.empty()) return "not a one-arm motion";
+std::string ExecutionMonitor::correct(plan::PlanStep& step, int arm, const Pose& c, bool lead_in, bool fade_out) const {
+  if (step.kind != plan::StepKind::Trajectory || step.arm == plan::PlanArm::Both || step.positions.empty()) return "not a one-arm motion";
   const geometry::IkSolver& ik = ik_[arm];
   const double yaw = std::atan2(c.linear()(1, 0), c.linear()(0, 0));
   std::vector<std::vector<double>> rows;
@@ -176,7 +176,7 @@ std::string ExecutionMonitor::correct(PlanStep& step, int arm, const Pose& c, bo
   return "";
 }
 
-void ExecutionMonitor::before_step(const ObservedState& now, int index, std::vector<PlanStep>& steps) {
+void ExecutionMonitor::before_step(const ObservedState& now, int index, std::vector<plan::PlanStep>& steps) {
   if (index < 0 || index >= static_cast<int>(event_at_step_.size()) || event_at_step_[index] < 0) return;
   const Event& e = events_[event_at_step_[index]];
   MonitorCorrection m;
@@ -205,9 +205,9 @@ void ExecutionMonitor::before_step(const ObservedState& now, int index, std::vec
   if (m.refused.empty() && m.shift > options_.max_shift) m.refused = "too far off";
   if (m.refused.empty() && std::abs(yaw) > options_.max_turn) m.refused = "turned too far";
   if (m.refused.empty()) {
-    PlanStep before = steps[e.before];
+    plan::PlanStep before = steps[e.before];
     m.refused = correct(before, e.arm, c, true, false);
-    PlanStep after = e.after >= 0 ? steps[e.after] : PlanStep{};
+    plan::PlanStep after = e.after >= 0 ? steps[e.after] : plan::PlanStep{};
     if (m.refused.empty() && e.after >= 0) m.refused = correct(after, e.arm, c, false, true);
     if (m.refused.empty()) {
       steps[e.before] = std::move(before);
@@ -221,7 +221,7 @@ void ExecutionMonitor::before_step(const ObservedState& now, int index, std::vec
   corrections_.push_back(m);
 }
 
-MonitorWithModel::MonitorWithModel(const scene::Problem& problem, const HybridPlan& plan, MonitorOptions options)
+MonitorWithModel::MonitorWithModel(const scene::Problem& problem, const plan::HybridPlan& plan, MonitorOptions options)
     : robot(geometry::RobotModel::from_urdf_file(geometry::default_urdf_path())),
       monitor(robot, problem, plan, options) {}
 

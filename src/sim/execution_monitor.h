@@ -17,7 +17,7 @@
 #include "geometry/ik.h"
 #include "scene/problem.h"
 #include "sim/executor.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 
 namespace htamp::sim {
 
@@ -48,10 +48,10 @@ class ExecutionMonitor : public StepMonitor {
  public:
   // The plan's rows must be in chain order (no `joints`, or the binding's order); otherwise the monitor
   // finds no pick or place to watch and says so in summary().
-  ExecutionMonitor(const geometry::RobotModel& robot, const scene::Problem& problem, const HybridPlan& plan,
+  ExecutionMonitor(const geometry::RobotModel& robot, const scene::Problem& problem, const plan::HybridPlan& plan,
                    MonitorOptions options = {});
 
-  void before_step(const ObservedState& now, int step_index, std::vector<PlanStep>& steps) override;
+  void before_step(const ObservedState& now, int step_index, std::vector<plan::PlanStep>& steps) override;
 
   const std::vector<MonitorCorrection>& corrections() const { return corrections_; }
   // One line: how many picks and places were measured, corrected, refused, and the largest correction.
@@ -73,7 +73,7 @@ class ExecutionMonitor : public StepMonitor {
   // row): with a move from the planned first row to the corrected one in front (`lead_in`), or with the
   // correction fading to none at the last row (`fade_out`, where the next planned motion starts). Returns
   // why not (the step unchanged) when a row has no IK near the planned one, else "".
-  std::string correct(PlanStep& step, int arm, const geometry::Pose& c, bool lead_in, bool fade_out) const;
+  std::string correct(plan::PlanStep& step, int arm, const geometry::Pose& c, bool lead_in, bool fade_out) const;
 
   MonitorOptions options_;
   geometry::IkSolver ik_[2];
@@ -86,7 +86,7 @@ class ExecutionMonitor : public StepMonitor {
 // A monitor with the repository's robot model (geometry::default_urdf_path()), for callers that have none
 // loaded; the model lives as long as the monitor that reads it.
 struct MonitorWithModel {
-  MonitorWithModel(const scene::Problem& problem, const HybridPlan& plan, MonitorOptions options = {});
+  MonitorWithModel(const scene::Problem& problem, const plan::HybridPlan& plan, MonitorOptions options = {});
   geometry::RobotModel robot;
   ExecutionMonitor monitor;
 };

@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 
 #include "core/error.h"
-#include "sim/trajectory_sampler.h"
+#include "plan/trajectory_sampler.h"
 
 namespace htamp::sim {
 namespace {
@@ -53,7 +53,7 @@ std::string grasp_weld_name(int arm, const std::string& object) {
   return std::string("grasp_") + kArmKey[arm] + "_" + object;
 }
 
-void check_plan_against_model(const HybridPlan& plan, const mjModel* m, const RobotBinding& binding,
+void check_plan_against_model(const plan::HybridPlan& plan, const mjModel* m, const RobotBinding& binding,
                               const std::string& source) {
   std::size_t width[2];
   for (int a = 0; a < 2; ++a) {
@@ -65,18 +65,18 @@ void check_plan_against_model(const HybridPlan& plan, const mjModel* m, const Ro
                      std::to_string(width[a]) + " joints");
   }
   for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-    const PlanStep& s = plan.steps[i];
+    const plan::PlanStep& s = plan.steps[i];
     const std::string path = "steps[" + std::to_string(i) + "]";
     if (!s.object.empty()) {
       int body = mj_name2id(m, mjOBJ_BODY, s.object.c_str());
       if (!is_movable_object(m, body)) plan_error(source, path + ".object", "unknown object '" + s.object + "'");
     }
-    if (s.kind != StepKind::Trajectory) continue;
-    std::size_t want = s.arm == PlanArm::Both ? width[0] + width[1] : width[s.arm == PlanArm::Left ? 0 : 1];
+    if (s.kind != plan::StepKind::Trajectory) continue;
+    std::size_t want = s.arm == plan::PlanArm::Both ? width[0] + width[1] : width[s.arm == plan::PlanArm::Left ? 0 : 1];
     if (s.positions.front().size() != want)
       plan_error(source, path + ".positions",
                  "rows have " + std::to_string(s.positions.front().size()) + " values, arm '" +
-                     plan_arm_name(s.arm) + "' needs " + std::to_string(want));
+                     plan::plan_arm_name(s.arm) + "' needs " + std::to_string(want));
   }
 }
 
@@ -92,7 +92,7 @@ void Executor::set_gripper_ctrl(int arm, double opening) {
   for (int act : robot_.arm[arm].finger_actuator) ctrl_hold_[act] = opening;
 }
 
-void Executor::apply_initial(const HybridPlan& plan) {
+void Executor::apply_initial(const plan::HybridPlan& plan) {
   ctrl_hold_.assign(m_->nu, 0.0);
   for (int a = 0; a < 2; ++a) {
     map_[a].column_to_joint = column_map(plan.joints[a], binding_.arm[a], "plan", a);
@@ -210,14 +210,14 @@ ObservedState Executor::observe() const {
   return o;
 }
 
-ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& options) {
+ExecutionResult Executor::run(const plan::HybridPlan& plan, const ExecutionOptions& options) {
   apply_initial(plan);
   ExecutionResult result;
   ExecutionObserver* obs = options.observer;
   if (obs) obs->on_start(m_, d_);
   const double dt = m_->opt.timestep;
   std::vector<double> qvel_ref(m_->nv, 0.0);
-  Setpoint sp;
+  plan::Setpoint sp;
 
   auto hold_for = [&](double duration, int step_index, auto&& before_each) {
     const long n = std::max(1L, std::lround(std::ceil(duration / dt - 1e-9)));
@@ -230,25 +230,25 @@ ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& op
   };
 
   // A monitor revises the steps still to come: it works on a copy, the caller's plan stays as written.
-  std::vector<PlanStep> monitored;
+  std::vector<plan::PlanStep> monitored;
   if (options.monitor) monitored = plan.steps;
-  const std::vector<PlanStep>& steps = options.monitor ? monitored : plan.steps;
+  const std::vector<plan::PlanStep>& steps = options.monitor ? monitored : plan.steps;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (options.monitor) {
       options.monitor->before_step(observe(), static_cast<int>(i), monitored);
       if (monitored.size() != plan.steps.size()) throw std::logic_error("a step monitor changed the number of steps");
     }
-    const PlanStep& s = steps[i];
+    const plan::PlanStep& s = steps[i];
     StepRecord rec;
     rec.start_time = d_->time;
     if (!s.object.empty()) result.manipulated.insert(s.object);
     const int idx = static_cast<int>(i);
     switch (s.kind) {
-      case StepKind::Trajectory: {
-        const int first = s.arm == PlanArm::Right ? 1 : 0;
-        const int last = s.arm == PlanArm::Left ? 0 : 1;
+      case plan::StepKind::Trajectory: {
+        const int first = s.arm == plan::PlanArm::Right ? 1 : 0;
+        const int last = s.arm == plan::PlanArm::Left ? 0 : 1;
         hold_for(s.end_time(), idx, [&](double t) {
-          sample_trajectory(s, t, sp);
+          plan::sample_trajectory(s, t, sp);
           std::size_t col = 0;
           for (int a = first; a <= last; ++a) {
             const ResolvedArm& ra = robot_.arm[a];
@@ -262,8 +262,8 @@ ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& op
         std::fill(qvel_ref.begin(), qvel_ref.end(), 0.0);
         break;
       }
-      case StepKind::Gripper: {
-        const int a = s.arm == PlanArm::Right ? 1 : 0;
+      case plan::StepKind::Gripper: {
+        const int a = s.arm == plan::PlanArm::Right ? 1 : 0;
         const ResolvedArm& ra = robot_.arm[a];
         if (ra.finger_actuator.empty()) break;
         const int act = ra.finger_actuator.front();
@@ -272,22 +272,22 @@ ExecutionResult Executor::run(const HybridPlan& plan, const ExecutionOptions& op
         const double hi = limited ? m_->actuator_ctrlrange[2 * act + 1]
                                   : m_->jnt_range[2 * ra.finger_joint.front() + 1];
         const double from = gripper_ctrl(a);
-        const double to = s.command == GripperCommand::Close ? lo : std::clamp(s.opening.value_or(hi), lo, hi);
-        if (s.command == GripperCommand::Open && !s.object.empty() && options.release_search > 0)
+        const double to = s.command == plan::GripperCommand::Close ? lo : std::clamp(s.opening.value_or(hi), lo, hi);
+        if (s.command == plan::GripperCommand::Open && !s.object.empty() && options.release_search > 0)
           lower_until_contact(a, mj_name2id(m_, mjOBJ_BODY, s.object.c_str()), options, qvel_ref, [&] {
             ++result.physics_steps;
             if (obs) obs->on_physics_step(m_, d_, idx);
           });
-        if (options.weld_grasps && s.command == GripperCommand::Open && !s.object.empty())
+        if (options.weld_grasps && s.command == plan::GripperCommand::Open && !s.object.empty())
           switch_weld(a, s.object, false);
         // The fingers travel during the first half of the step and then hold (closing: squeeze).
         const double ramp = 0.5 * s.duration;
         hold_for(s.duration, idx, [&](double t) { set_gripper_ctrl(a, from + (to - from) * std::min(1.0, t / ramp)); });
-        if (options.weld_grasps && s.command == GripperCommand::Close && !s.object.empty())
+        if (options.weld_grasps && s.command == plan::GripperCommand::Close && !s.object.empty())
           switch_weld(a, s.object, true);
         break;
       }
-      case StepKind::Wait:
+      case plan::StepKind::Wait:
         hold_for(s.duration, idx, [](double) {});
         break;
     }

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "geometry/types.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "sim/robot_binding.h"
 
 namespace htamp::sim {
@@ -43,7 +43,7 @@ struct ObservedState {
 class StepMonitor {
  public:
   virtual ~StepMonitor() = default;
-  virtual void before_step(const ObservedState& now, int step_index, std::vector<PlanStep>& steps) = 0;
+  virtual void before_step(const ObservedState& now, int step_index, std::vector<plan::PlanStep>& steps) = 0;
 };
 
 struct ExecutionOptions {
@@ -74,7 +74,7 @@ struct ExecutionResult {
 
 // Resolves the plan's joint and object names against the model. Throws htamp::InputError naming the field
 // (e.g. "steps[3].object: unknown object 'x'") when the plan does not fit the model.
-void check_plan_against_model(const HybridPlan& plan, const mjModel* m, const RobotBinding& binding,
+void check_plan_against_model(const plan::HybridPlan& plan, const mjModel* m, const RobotBinding& binding,
                               const std::string& source_name);
 
 // The weld equality that attaches `object` to `arm`'s hand in weld-grasp mode (declared inactive by the
@@ -88,7 +88,7 @@ class Executor {
   Executor(mjModel* m, mjData* d, const RobotBinding& binding);
 
   // Puts the robot at the plan's initial configuration, runs every step and the settle period.
-  ExecutionResult run(const HybridPlan& plan, const ExecutionOptions& options);
+  ExecutionResult run(const plan::HybridPlan& plan, const ExecutionOptions& options);
 
   const ResolvedRobot& robot() const { return robot_; }
 
@@ -97,7 +97,7 @@ class Executor {
     std::vector<int> column_to_joint;
   };
 
-  void apply_initial(const HybridPlan& plan);
+  void apply_initial(const plan::HybridPlan& plan);
   ObservedState observe() const;
   void physics_step(const ExecutionOptions& options, const std::vector<double>& qvel_ref);
   void set_gripper_ctrl(int arm, double opening);

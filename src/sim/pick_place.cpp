@@ -8,8 +8,8 @@
 #include "geometry/ik.h"
 #include "geometry/yumi_constants.h"
 #include "scene/grasps.h"
-#include "sim/path_timing.h"
-#include "sim/problem_hash.h"
+#include "plan/path_timing.h"
+#include "plan/problem_hash.h"
 #include "sim/robot_binding.h"
 #include "sim/scene_builder.h"
 
@@ -89,7 +89,7 @@ std::vector<std::vector<double>> rows(const std::vector<ArmConfig>& path) {
   return out;
 }
 
-PlanStep labelled(PlanStep s, const std::string& action, int index, const std::string& object) {
+plan::PlanStep labelled(plan::PlanStep s, const std::string& action, int index, const std::string& object) {
   s.action = action;
   s.action_index = index;
   s.object = object;
@@ -154,7 +154,7 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
 
   const geometry::IkSolver ik(robot, arm);
   const ArmConfig q_start = start_of(problem, arm), q_home = home_of(arm);
-  const PlanArm parm = arm == Arm::Left ? PlanArm::Left : PlanArm::Right;
+  const plan::PlanArm parm = arm == Arm::Left ? plan::PlanArm::Left : plan::PlanArm::Right;
   const std::string an = geometry::arm_name(arm);
 
   // The object keeps its yaw and is put down at the region's centre: a pure translation, so the hand's
@@ -216,10 +216,10 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
     auto home = free_motion(retreat->back(), q_home, false);
     if (!home) continue;
 
-    HybridPlan& plan = out.plan;
-    plan.problem = {problem.name, problem_hash(problem)};
+    plan::HybridPlan& plan = out.plan;
+    plan.problem = {problem.name, plan::problem_hash(problem)};
     plan.initial.arm[geometry::arm_index(arm)] = row(q_start);
-    PathTimingLimits fast, slow;
+    plan::PathTimingLimits fast, slow;
     fast.max_joint_speed = o.free_joint_speed;
     slow.max_joint_speed = o.slow_joint_speed;
     const std::string move1 = "(move " + an + " q0 q_pre)";
@@ -227,16 +227,16 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
     const std::string carry = "(move-holding " + an + " " + object_name + " q_grasp q_place p0 p1)";
     const std::string put = "(put-down " + an + " " + object_name + " q_place p1)";
     const std::string move2 = "(move " + an + " q_place q_home)";
-    plan.steps.push_back(labelled(gripper_step(parm, GripperCommand::Open, c.grasp.opening, 0.4), move1, 0, ""));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*to_pre), fast), move1, 0, ""));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*approach), slow), pick, 1, ""));
-    plan.steps.push_back(labelled(gripper_step(parm, GripperCommand::Close, std::nullopt, 0.6), pick, 1, object_name));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*lift), slow), carry, 2, object_name));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*transfer), fast), carry, 2, object_name));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*descend), slow), carry, 2, object_name));
-    plan.steps.push_back(labelled(gripper_step(parm, GripperCommand::Open, c.grasp.opening, 0.5), put, 3, object_name));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*retreat), slow), move2, 4, ""));
-    plan.steps.push_back(labelled(timed_trajectory(parm, rows(*home), fast), move2, 4, ""));
+    plan.steps.push_back(labelled(plan::gripper_step(parm, plan::GripperCommand::Open, c.grasp.opening, 0.4), move1, 0, ""));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*to_pre), fast), move1, 0, ""));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*approach), slow), pick, 1, ""));
+    plan.steps.push_back(labelled(plan::gripper_step(parm, plan::GripperCommand::Close, std::nullopt, 0.6), pick, 1, object_name));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*lift), slow), carry, 2, object_name));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*transfer), fast), carry, 2, object_name));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*descend), slow), carry, 2, object_name));
+    plan.steps.push_back(labelled(plan::gripper_step(parm, plan::GripperCommand::Open, c.grasp.opening, 0.5), put, 3, object_name));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*retreat), slow), move2, 4, ""));
+    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*home), fast), move2, 4, ""));
     out.ok = true;
     out.grasp = c.grasp.name;
     return out;

@@ -11,7 +11,7 @@
 
 #include "geometry/robot_model.h"
 #include "scene/problem.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 
 namespace htamp::sim {
 
@@ -58,7 +58,7 @@ struct PickPlaceOptions {
 struct PickPlaceScript {
   bool ok = false;
   std::string message;          // why not, when !ok
-  HybridPlan plan;
+  plan::HybridPlan plan;
   std::string grasp;            // name of the grasp used
 };
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 
 namespace htamp::sim {
 namespace {
@@ -79,8 +79,8 @@ class DisturbanceTrace : public ExecutionObserver {
 
 }  // namespace
 
-void check_plan_matches_problem(const HybridPlan& plan, const scene::Problem& problem, const std::string& plan_source) {
-  const std::string hash = problem_hash(problem);
+void check_plan_matches_problem(const plan::HybridPlan& plan, const scene::Problem& problem, const std::string& plan_source) {
+  const std::string hash = plan::problem_hash(problem);
   if (plan.problem.name != problem.name || plan.problem.hash != hash) {
     throw InputError(SourceLocation{plan_source, 0, 0},
                      "the plan is for problem '" + plan.problem.name + "' (" + plan.problem.hash +
@@ -98,7 +98,7 @@ PlanRunner::PlanRunner(const scene::Problem& problem, const RunOptions& options)
   apply_robot_start(scene_.model.get(), data_.get(), problem_, binding_);
 }
 
-Verdict PlanRunner::run(const HybridPlan& plan, const std::string& plan_source, ExecutionObserver* observer) {
+Verdict PlanRunner::run(const plan::HybridPlan& plan, const std::string& plan_source, ExecutionObserver* observer) {
   check_plan_matches_problem(plan, problem_, plan_source);
   check_plan_against_model(plan, scene_.model.get(), binding_, plan_source);
   // Displacements are measured from where the problem puts the objects (the state the planner reasoned on).

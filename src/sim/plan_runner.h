@@ -6,7 +6,7 @@
 
 #include "scene/problem.h"
 #include "sim/executor.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "sim/scene_builder.h"
 #include "sim/verdict.h"
 
@@ -24,7 +24,7 @@ struct RunOptions {
 
 // Throws htamp::InputError at `plan_source` when the plan names another problem (or a different version of
 // it: the hash differs).
-void check_plan_matches_problem(const HybridPlan& plan, const scene::Problem& problem, const std::string& plan_source);
+void check_plan_matches_problem(const plan::HybridPlan& plan, const scene::Problem& problem, const std::string& plan_source);
 
 class PlanRunner {
  public:
@@ -36,7 +36,7 @@ class PlanRunner {
   const BuiltScene& scene() const { return scene_; }
 
   // Checks the plan against the problem and the model (InputError naming `plan_source`), runs it once.
-  Verdict run(const HybridPlan& plan, const std::string& plan_source, ExecutionObserver* observer = nullptr);
+  Verdict run(const plan::HybridPlan& plan, const std::string& plan_source, ExecutionObserver* observer = nullptr);
   const ExecutionResult& execution() const { return execution_; }
   const ResolvedRobot& robot() const { return robot_; }
 

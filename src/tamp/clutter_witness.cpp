@@ -6,7 +6,6 @@
 #include <set>
 
 #include "core/error.h"
-#include "sim/plan_runner.h"
 #include "tamp/htamp_planner.h"
 #include "tamp/hybrid_context.h"
 #include "tamp/symbolic_task.h"
@@ -302,7 +301,7 @@ ClutterWitness WitnessBuilder::run() {
   ClutterWitness w;
   for (int round = 0; round <= options_.max_removals; ++round) {
     if (take_target(w)) {
-      std::optional<sim::HybridPlan> plan = replay_hybrid_plan(problem_, symbolic_.task, validator_, start_, plan_, &w.actions);
+      std::optional<plan::HybridPlan> plan = replay_hybrid_plan(problem_, symbolic_.task, validator_, start_, plan_, &w.actions);
       if (!plan) {
         w.failure = "a committed transition has no motions";
         return w;
@@ -343,28 +342,10 @@ bool ClutterWitness::needs_both_arms() const {
   return alone[0] && alone[1];
 }
 
-WitnessJudge physics_judge() {
-  return [](const scene::Problem& problem, const sim::HybridPlan& plan) -> std::string {
-    sim::PlanRunner runner(problem, sim::RunOptions{});
-    const sim::Verdict v = runner.run(plan, "witness");
-    if (v.success()) return "";
-    if (v.diverged) return "in MuJoCo: the simulation diverged";
-    for (const sim::LiteralOutcome& l : v.literals)
-      if (!l.holds) return "in MuJoCo: " + l.literal + ": " + l.reason;
-    return "in MuJoCo: " + (v.damage.empty() ? std::string("failure") : v.damage.front());
-  };
-}
-
 ClutterWitness build_clutter_witness(const scene::ClutterScene& scene, const geometry::RobotModel& robot,
                                      const WitnessOptions& options) {
   WitnessBuilder builder(scene, robot, options);
   return builder.run();
-}
-
-WitnessedClutterOptions witnessed_clutter_options() {
-  WitnessedClutterOptions o;
-  o.judge = physics_judge();
-  return o;
 }
 
 WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, const geometry::RobotModel& robot,

@@ -16,7 +16,7 @@
 #include "geometry/robot_model.h"
 #include "reasoning/reachability.h"
 #include "scene/clutter.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "tamp/lazy_motion.h"
 
 namespace htamp::tamp {
@@ -59,7 +59,7 @@ struct WitnessRemoval {
 struct ClutterWitness {
   bool ok = false;
   std::string failure;                    // why there is none
-  sim::HybridPlan plan;                   // htamp-plan v1 for the MuJoCo executor
+  plan::HybridPlan plan;                   // htamp-plan v1 for the MuJoCo executor
   std::vector<std::string> actions;       // the symbolic actions
   std::vector<WitnessRemoval> removals;   // in order
   int target_arm = -1;
@@ -73,15 +73,12 @@ ClutterWitness build_clutter_witness(const scene::ClutterScene& scene, const geo
 
 // Accepts or refuses a witness beyond its construction (e.g. by running it in MuJoCo); returns "" to
 // accept, else why not.
-using WitnessJudge = std::function<std::string(const scene::Problem&, const sim::HybridPlan&)>;
-
-// The MuJoCo executor's full verdict (goal holds, no collateral damage) on the witness.
-WitnessJudge physics_judge();
+using WitnessJudge = std::function<std::string(const scene::Problem&, const plan::HybridPlan&)>;
 
 struct WitnessedClutterOptions {
   WitnessOptions witness;
   int max_variants = 24;  // scenes tried per (N, seed) before generation fails
-  WitnessJudge judge;     // optional
+  WitnessJudge judge;     // optional; the benchmark's judges in MuJoCo (harness/witnessed_clutter.h)
 };
 
 struct WitnessedClutter {
@@ -90,10 +87,6 @@ struct WitnessedClutter {
   uint64_t variant = 0;                // the seed's scene that has the witness (0: the first)
   std::vector<std::string> rejected;   // per earlier variant: why it had no witness
 };
-
-// The benchmark's options (htamp generate clutter, the harness's sweeps): the defaults, each witness
-// judged in MuJoCo.
-WitnessedClutterOptions witnessed_clutter_options();
 
 // The seed's first scene that has a witness (and that the judge accepts). Deterministic in (N, seed).
 // Throws InputError when none of max_variants has one.

@@ -176,7 +176,7 @@ TrialEnd run_trial(const TrialSetting& t, int trial, reasoning::Reasoner& reason
 
   // Replay the plan through the validator's records: the hybrid plan.
   std::vector<std::string> names;
-  std::optional<sim::HybridPlan> plan = replay_hybrid_plan(t.problem, t.task, validator, start, search.plan, &names);
+  std::optional<plan::HybridPlan> plan = replay_hybrid_plan(t.problem, t.task, validator, start, search.plan, &names);
   if (!plan) {
     result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
     return TrialEnd::NoMotions;

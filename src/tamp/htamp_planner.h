@@ -12,7 +12,7 @@
 #include "geometry/robot_model.h"
 #include "reasoning/reachability.h"
 #include "scene/problem.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "tamp/hybrid_context.h"
 #include "tamp/lazy_motion.h"
 
@@ -56,7 +56,7 @@ struct HtampResult {
   Status status = Status::NoPlan;
   std::string message;
   std::vector<std::string> plan;     // symbolic actions
-  sim::HybridPlan hybrid;
+  plan::HybridPlan hybrid;
   HtampTimes times;
   int trials = 0;
   long evaluated = 0, expanded = 0, rejected_transitions = 0;

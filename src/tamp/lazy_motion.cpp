@@ -5,8 +5,8 @@
 #include <cstdlib>
 
 #include "core/stopwatch.h"
-#include "sim/path_timing.h"
-#include "sim/problem_hash.h"
+#include "plan/path_timing.h"
+#include "plan/problem_hash.h"
 #include "task/successor.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/stacking_slots.h"
@@ -22,7 +22,7 @@ Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
 
 constexpr int kMoveGraspTries = 4;  // free grasps tried for a Move before it is refused
 constexpr int kSlotResamples = 3;   // new placements tried for a MoveHolding before it is refused
-sim::PlanArm plan_arm(int a) { return a == 0 ? sim::PlanArm::Left : sim::PlanArm::Right; }
+plan::PlanArm plan_arm(int a) { return a == 0 ? plan::PlanArm::Left : plan::PlanArm::Right; }
 
 std::vector<std::vector<double>> rows(const std::vector<ArmConfig>& path) {
   std::vector<std::vector<double>> out;
@@ -30,19 +30,19 @@ std::vector<std::vector<double>> rows(const std::vector<ArmConfig>& path) {
   return out;
 }
 
-sim::PlanStep trajectory(int arm, const std::vector<ArmConfig>& path, double speed, const std::string& label,
+plan::PlanStep trajectory(int arm, const std::vector<ArmConfig>& path, double speed, const std::string& label,
                          const std::string& object) {
-  sim::PathTimingLimits limits;
+  plan::PathTimingLimits limits;
   limits.max_joint_speed = speed;
-  sim::PlanStep s = sim::timed_trajectory(plan_arm(arm), rows(path), limits);
+  plan::PlanStep s = plan::timed_trajectory(plan_arm(arm), rows(path), limits);
   s.action = label;
   s.object = object;
   return s;
 }
 
-sim::PlanStep gripper(int arm, sim::GripperCommand cmd, std::optional<double> opening, double duration,
+plan::PlanStep gripper(int arm, plan::GripperCommand cmd, std::optional<double> opening, double duration,
                       const std::string& label, const std::string& object) {
-  sim::PlanStep s = sim::gripper_step(plan_arm(arm), cmd, opening, duration);
+  plan::PlanStep s = plan::gripper_step(plan_arm(arm), cmd, opening, duration);
   s.action = label;
   s.object = object;
   return s;
@@ -58,7 +58,7 @@ LazyMotionValidator::LazyMotionValidator(HtampContext& context, const geometry::
   ctx_.realized[ctx_.geometry.key(initial)] = r;
 }
 
-const std::vector<sim::PlanStep>* LazyMotionValidator::steps(const task::State& from, task::ActionId action) const {
+const std::vector<plan::PlanStep>* LazyMotionValidator::steps(const task::State& from, task::ActionId action) const {
   auto it = steps_.find({ctx_.geometry.key(from), action});
   return it == steps_.end() ? nullptr : &it->second;
 }
@@ -257,7 +257,7 @@ bool LazyMotionValidator::realize_move(const Realized& r, const ActionRef& a, co
   const scene::Grasp& gr = rs.grasps(a.object)[grasp];
   // The motion was planned with the fingers as at home: they open for the approach at the pre-grasp.
   out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
-  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open,
+  out.steps.push_back(gripper(a.arm, plan::GripperCommand::Open,
                               pick_opening(g.symbolic(), a.object, a.to_slot, reasoning::approach_opening(gr, rs.params())),
                               0.4, label, ""));
   out.next.world.arm[a.arm] = pm.pregrasp;
@@ -291,7 +291,7 @@ bool LazyMotionValidator::realize_pickup(const Realized& r, const ActionRef& a, 
   }
   const std::string& name = ctx_.problem.movable[a.object].name;
   out.steps.push_back(trajectory(a.arm, pm.approach, settings_.slow_joint_speed, label, ""));
-  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Close, std::nullopt, 0.6, label, name));
+  out.steps.push_back(gripper(a.arm, plan::GripperCommand::Close, std::nullopt, 0.6, label, name));
   out.steps.push_back(trajectory(a.arm, pm.lift, settings_.slow_joint_speed, label, name));
   out.next.world.arm[a.arm] = pm.lift.back();
   out.next.world.present[a.object] = false;
@@ -372,10 +372,10 @@ bool LazyMotionValidator::realize_put_down(const Realized& r, const ActionRef& a
   auto path = plan_free(placed, a.arm, reasoning::home_config(arm), blockers, robot);
   if (!path) return false;
   const scene::Grasp& gr = rs.grasps(a.object)[grasp];
-  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, reasoning::release_opening(gr, rs.params()), 0.5, label, name));
+  out.steps.push_back(gripper(a.arm, plan::GripperCommand::Open, reasoning::release_opening(gr, rs.params()), 0.5, label, name));
   out.steps.push_back(trajectory(a.arm, pl.retreat, settings_.slow_joint_speed, label, ""));
   // Home with the fingers as the motion was planned with.
-  out.steps.push_back(gripper(a.arm, sim::GripperCommand::Open, geometry::yumi::kHomeGripper, 0.3, label, ""));
+  out.steps.push_back(gripper(a.arm, plan::GripperCommand::Open, geometry::yumi::kHomeGripper, 0.3, label, ""));
   out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
   out.next = placed;
   out.next.world.arm[a.arm] = reasoning::home_config(arm);
@@ -409,21 +409,21 @@ task::TransitionCheck LazyMotionValidator::check(const task::State& from, task::
   return out;
 }
 
-std::optional<sim::HybridPlan> replay_hybrid_plan(const scene::Problem& problem, const task::Task& task,
+std::optional<plan::HybridPlan> replay_hybrid_plan(const scene::Problem& problem, const task::Task& task,
                                                   const LazyMotionValidator& validator, const task::State& start,
                                                   const std::vector<task::ActionId>& plan,
                                                   std::vector<std::string>* names) {
-  sim::HybridPlan out;
-  out.problem = {problem.name, sim::problem_hash(problem)};
+  plan::HybridPlan out;
+  out.problem = {problem.name, plan::problem_hash(problem)};
   out.initial.arm[0] = std::vector<double>(problem.start.left.begin(), problem.start.left.end());
   out.initial.arm[1] = std::vector<double>(problem.start.right.begin(), problem.start.right.end());
   task::State s = start;
   int index = 0;
   for (task::ActionId a : plan) {
-    const std::vector<sim::PlanStep>* steps = validator.steps(s, a);
+    const std::vector<plan::PlanStep>* steps = validator.steps(s, a);
     if (!steps) return std::nullopt;
     if (!task.actions[a].auxiliary) {
-      for (sim::PlanStep st : *steps) {
+      for (plan::PlanStep st : *steps) {
         st.action_index = index;
         out.steps.push_back(std::move(st));
       }
@@ -432,8 +432,8 @@ std::optional<sim::HybridPlan> replay_hybrid_plan(const scene::Problem& problem,
     }
     s = task::apply(task, s, a);
   }
-  sim::PlanStep hold;
-  hold.kind = sim::StepKind::Wait;
+  plan::PlanStep hold;
+  hold.kind = plan::StepKind::Wait;
   hold.duration = 0.5;
   out.steps.push_back(hold);
   return out;

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "motion/arm_motion_planner.h"
-#include "sim/plan.h"
+#include "plan/plan.h"
 #include "tamp/hybrid_context.h"
 #include "task/search.h"
 
@@ -49,14 +49,14 @@ class LazyMotionValidator : public task::TransitionValidator {
   task::TransitionCheck check(const task::State& from, task::ActionId action, const task::State& to) override;
 
   // The executable steps of an accepted transition (nullptr if never accepted from that state).
-  const std::vector<sim::PlanStep>* steps(const task::State& from, task::ActionId action) const;
+  const std::vector<plan::PlanStep>* steps(const task::State& from, task::ActionId action) const;
   const ValidatorStats& stats() const { return stats_; }
 
  private:
   struct Outcome {
     bool ok = false;
     std::vector<std::optional<task::FactId>> facts;  // when refused
-    std::vector<sim::PlanStep> steps;
+    std::vector<plan::PlanStep> steps;
     Realized next;
   };
   Outcome realize(const Realized& r, const ActionRef& a, const std::string& label);
@@ -98,14 +98,14 @@ class LazyMotionValidator : public task::TransitionValidator {
   HtampContext& ctx_;
   MotionSettings settings_;
   scene::CollisionScene scene_;
-  std::map<std::pair<std::vector<uint64_t>, task::ActionId>, std::vector<sim::PlanStep>> steps_;
+  std::map<std::pair<std::vector<uint64_t>, task::ActionId>, std::vector<plan::PlanStep>> steps_;
   ValidatorStats stats_;
 };
 
 // The hybrid plan of a validated action sequence from `start`: each accepted transition's steps in order
 // (auxiliary actions add none), then a short hold. nullopt when a transition was never accepted. `names`
 // (optional) receives the symbolic actions.
-std::optional<sim::HybridPlan> replay_hybrid_plan(const scene::Problem& problem, const task::Task& task,
+std::optional<plan::HybridPlan> replay_hybrid_plan(const scene::Problem& problem, const task::Task& task,
                                                   const LazyMotionValidator& validator, const task::State& start,
                                                   const std::vector<task::ActionId>& plan,
                                                   std::vector<std::string>* names = nullptr);

@@ -5,7 +5,7 @@
 #include "baselines/ap1_refine.h"
 #include "clutter_problem.h"
 #include "geometry/model_paths.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 
 namespace htamp::baselines {
 namespace {
@@ -46,7 +46,7 @@ TEST(Ap1, SameSeedSamePlan) {
   ASSERT_EQ(a.status, b.status);
   EXPECT_EQ(a.plan, b.plan);
   EXPECT_EQ(a.obstructions, b.obstructions);
-  EXPECT_EQ(sim::plan_to_json(a.hybrid), sim::plan_to_json(b.hybrid));
+  EXPECT_EQ(plan::plan_to_json(a.hybrid), plan::plan_to_json(b.hybrid));
 }
 
 }  // namespace

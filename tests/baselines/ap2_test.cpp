@@ -3,9 +3,9 @@
 #include "baselines/ap2_kpiece.h"
 #include "clutter_problem.h"
 #include "scene/problem_yaml.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/plan_runner.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 
 #include <cmath>
 
@@ -23,7 +23,7 @@ TEST(Ap2, SameSeedSamePlan) {
   EXPECT_EQ(a.propagations, b.propagations);
   EXPECT_EQ(a.tree_motions, b.tree_motions);
   EXPECT_EQ(a.best_goal_distance, b.best_goal_distance);
-  EXPECT_EQ(sim::plan_to_json(a.hybrid), sim::plan_to_json(b.hybrid));
+  EXPECT_EQ(plan::plan_to_json(a.hybrid), plan::plan_to_json(b.hybrid));
   EXPECT_GT(a.tree_motions, 10);
   // Another seed grows another tree.
   o.seed = 8;
@@ -69,10 +69,10 @@ TEST(Ap2, AnObjectPushedOffTheTableFailsTheVerdict) {
   } shove;
   shove.body = runner.scene().index.movable_body[edge];
   shove.force = 1.5 * problem.movable[edge].mass * 9.81;
-  sim::HybridPlan plan;
-  plan.problem = {problem.name, sim::problem_hash(problem)};
-  sim::PlanStep wait;
-  wait.kind = sim::StepKind::Wait;
+  plan::HybridPlan plan;
+  plan.problem = {problem.name, plan::problem_hash(problem)};
+  plan::PlanStep wait;
+  wait.kind = plan::StepKind::Wait;
   wait.duration = 1.0;
   plan.steps.push_back(wait);
   const sim::Verdict v = runner.run(plan, "shove", &shove);

@@ -8,7 +8,7 @@
 #include "../run_htamp.h"
 #include "clutter_problem.h"
 #include "scene/problem_yaml.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 
 namespace {
 

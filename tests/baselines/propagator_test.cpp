@@ -5,7 +5,7 @@
 #include "baselines/mujoco_propagator.h"
 #include "clutter_problem.h"
 #include "sim/executor.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 
 namespace htamp::baselines {
 namespace {
@@ -48,8 +48,8 @@ TEST(MujocoPropagator, ReproducesTheExecutorsRolloutOfTheSameControlsExactly) {
   }
   std::vector<const double*> rows;
   for (const auto& s : states) rows.push_back(s.data());
-  sim::HybridPlan plan;
-  plan.problem = {problem.name, sim::problem_hash(problem)};
+  plan::HybridPlan plan;
+  plan.problem = {problem.name, plan::problem_hash(problem)};
   plan.initial = prop.plan_initial();
   plan.steps.push_back(knots_to_trajectory(prop, rows));
 

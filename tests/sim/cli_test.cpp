@@ -8,7 +8,7 @@
 #include "../run_htamp.h"
 #include "render/image.h"
 #include "scene/problem_yaml.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 
 
 namespace htamp::sim {
@@ -26,7 +26,7 @@ class Cli : public ::testing::Test {
   void SetUp() override {
     dir_ = fs::temp_directory_path() / ("htamp_cli_test_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
-    hash_ = problem_hash(scene::load_problem_file(kProblem));
+    hash_ = plan::problem_hash(scene::load_problem_file(kProblem));
   }
   void TearDown() override { fs::remove_all(dir_); }
 

@@ -7,7 +7,7 @@
 #include "sim/execution_monitor.h"
 #include "sim/pick_place.h"
 #include "sim/plan_runner.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 #include "sim/rrt_free_motion.h"
 #include "../yumi_model.h"
 
@@ -18,7 +18,7 @@ using htamp::testing::yumi;
 
 struct Scripted {
   PickPlaceScene scene;
-  HybridPlan plan;
+  plan::HybridPlan plan;
 };
 
 Scripted scripted(uint64_t seed) {
@@ -48,9 +48,9 @@ struct Outcome {
 };
 
 // Runs `plan` (made for `planned`) in the world `actual`, monitored or not; where the object ends.
-Outcome run(const scene::Problem& planned, const scene::Problem& actual, HybridPlan plan, const std::string& object,
+Outcome run(const scene::Problem& planned, const scene::Problem& actual, plan::HybridPlan plan, const std::string& object,
             bool monitored) {
-  plan.problem.hash = problem_hash(actual);  // this plan, in a world where the object stands elsewhere
+  plan.problem.hash = plan::problem_hash(actual);  // this plan, in a world where the object stands elsewhere
   ExecutionMonitor monitor(yumi(), planned, plan);
   RunOptions ro;
   if (monitored) ro.execution.monitor = &monitor;

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "sim/executor.h"
 #include "sim/model_loader.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 
 namespace htamp::sim {
 namespace {
@@ -34,9 +34,9 @@ struct Toy {
   DataPtr data = make_data(model.get());
 };
 
-PlanStep trajectory(PlanArm arm, std::vector<double> times, std::vector<std::vector<double>> rows) {
-  PlanStep s;
-  s.kind = StepKind::Trajectory;
+plan::PlanStep trajectory(plan::PlanArm arm, std::vector<double> times, std::vector<std::vector<double>> rows) {
+  plan::PlanStep s;
+  s.kind = plan::StepKind::Trajectory;
   s.arm = arm;
   s.times = std::move(times);
   s.positions = std::move(rows);
@@ -45,10 +45,10 @@ PlanStep trajectory(PlanArm arm, std::vector<double> times, std::vector<std::vec
 
 TEST(Executor, TracksTrajectoryAndIdleArmHolds) {
   Toy toy;
-  HybridPlan plan;
+  plan::HybridPlan plan;
   plan.initial.arm[0] = {0.0, 0.0, 0.0};
   plan.initial.arm[1] = {0.2, -0.1, 0.0};
-  plan.steps.push_back(trajectory(PlanArm::Left, {0.0, 1.0, 2.0}, {{0, 0, 0}, {0.5, -0.3, 0.2}, {1.0, -0.6, 0.4}}));
+  plan.steps.push_back(trajectory(plan::PlanArm::Left, {0.0, 1.0, 2.0}, {{0, 0, 0}, {0.5, -0.3, 0.2}, {1.0, -0.6, 0.4}}));
   Executor ex(toy.model.get(), toy.data.get(), toy_binding());
   ExecutionOptions opt;
   opt.settle_time = 0.5;
@@ -68,8 +68,8 @@ TEST(Executor, TracksTrajectoryAndIdleArmHolds) {
 
 TEST(Executor, TrackingErrorStaysSmallMidMotion) {
   Toy toy;
-  HybridPlan plan;
-  plan.steps.push_back(trajectory(PlanArm::Both, {0.0, 1.0}, {{0, 0, 0, 0, 0, 0}, {0.8, -0.5, 0.3, -0.8, -0.5, 0.3}}));
+  plan::HybridPlan plan;
+  plan.steps.push_back(trajectory(plan::PlanArm::Both, {0.0, 1.0}, {{0, 0, 0, 0, 0, 0}, {0.8, -0.5, 0.3, -0.8, -0.5, 0.3}}));
   struct Probe : ExecutionObserver {
     const ResolvedRobot* robot = nullptr;
     double worst = 0;
@@ -90,12 +90,12 @@ TEST(Executor, TrackingErrorStaysSmallMidMotion) {
 
 TEST(Executor, GripperOpensAndCloses) {
   Toy toy;
-  HybridPlan plan;
+  plan::HybridPlan plan;
   plan.initial.gripper[0] = 0.0;
-  PlanStep open;
-  open.kind = StepKind::Gripper;
-  open.arm = PlanArm::Left;
-  open.command = GripperCommand::Open;
+  plan::PlanStep open;
+  open.kind = plan::StepKind::Gripper;
+  open.arm = plan::PlanArm::Left;
+  open.command = plan::GripperCommand::Open;
   open.opening = 0.02;
   open.duration = 0.6;
   plan.steps.push_back(open);
@@ -108,16 +108,16 @@ TEST(Executor, GripperOpensAndCloses) {
 TEST(Executor, WeldGraspCarriesTheBoxWithoutAJump) {
   Toy toy;
   // Put the left hand above the box, weld, lift.
-  HybridPlan plan;
+  plan::HybridPlan plan;
   plan.initial.arm[0] = {-0.588, 0.0, 0.0};
-  PlanStep close;
-  close.kind = StepKind::Gripper;
-  close.arm = PlanArm::Left;
-  close.command = GripperCommand::Close;
+  plan::PlanStep close;
+  close.kind = plan::StepKind::Gripper;
+  close.arm = plan::PlanArm::Left;
+  close.command = plan::GripperCommand::Close;
   close.object = "box";
   close.duration = 0.2;
   plan.steps.push_back(close);
-  plan.steps.push_back(trajectory(PlanArm::Left, {0.0, 1.0}, {{-0.588, 0.0, 0.0}, {-0.588, -0.5, 0.0}}));
+  plan.steps.push_back(trajectory(plan::PlanArm::Left, {0.0, 1.0}, {{-0.588, 0.0, 0.0}, {-0.588, -0.5, 0.0}}));
   plan.steps.back().object = "box";
   Executor ex(toy.model.get(), toy.data.get(), toy_binding());
   const int box = mj_name2id(toy.model.get(), mjOBJ_BODY, "box");
@@ -133,15 +133,15 @@ TEST(Executor, WeldGraspCarriesTheBoxWithoutAJump) {
 TEST(Executor, RefusesPlansThatDoNotFitTheModel) {
   Toy toy;
   RobotBinding b = toy_binding();
-  HybridPlan plan;
-  plan.steps.push_back(trajectory(PlanArm::Left, {0.0}, {{0, 0}}));
+  plan::HybridPlan plan;
+  plan.steps.push_back(trajectory(plan::PlanArm::Left, {0.0}, {{0, 0}}));
   try {
     check_plan_against_model(plan, toy.model.get(), b, "p.json");
     FAIL() << "accepted a row of the wrong width";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("steps[0].positions"), std::string::npos) << e.what();
   }
-  plan.steps[0] = trajectory(PlanArm::Left, {0.0}, {{0, 0, 0}});
+  plan.steps[0] = trajectory(plan::PlanArm::Left, {0.0}, {{0, 0, 0}});
   plan.steps[0].object = "no_such_thing";
   try {
     check_plan_against_model(plan, toy.model.get(), b, "p.json");

@@ -6,7 +6,7 @@
 #include "scene/grasps.h"
 #include "sim/pick_place.h"
 #include "sim/plan_runner.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 #include "../yumi_model.h"
 
 namespace htamp::sim {
@@ -54,11 +54,11 @@ TEST(Gripper, ClosingCentresAnOffCentreBox) {
   box.pose.translation() += shift * closing;
 
   // The script up to and including the closing of the gripper: open, move above, approach, close.
-  HybridPlan plan = script.plan;
+  plan::HybridPlan plan = script.plan;
   ASSERT_GE(plan.steps.size(), 4u);
-  ASSERT_EQ(plan.steps[3].command, GripperCommand::Close);
+  ASSERT_EQ(plan.steps[3].command, plan::GripperCommand::Close);
   plan.steps.resize(4);
-  plan.problem.hash = problem_hash(s.problem);
+  plan.problem.hash = plan::problem_hash(s.problem);
 
   RunOptions ro;
   ro.execution.settle_time = 0.3;

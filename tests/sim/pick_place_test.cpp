@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include "geometry/ik.h"
-#include "sim/path_timing.h"
+#include "plan/path_timing.h"
 #include "sim/pick_place.h"
 #include "sim/plan_runner.h"
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 #include "sim/rrt_free_motion.h"
 #include "../yumi_model.h"
 
@@ -29,7 +29,7 @@ PickPlaceScript script_for(const PickPlaceScene& s, uint64_t seed) {
 
 // Records, while the plan's steps carry the object, how far the object's offset from the TCP drifts.
 struct FollowProbe : ExecutionObserver {
-  const PlanStep* steps = nullptr;
+  const plan::PlanStep* steps = nullptr;
   int tcp_site = -1, body = -1;
   bool have_reference = false;
   Eigen::Vector3d reference = Eigen::Vector3d::Zero();
@@ -77,10 +77,10 @@ TEST(PickPlace, OpeningTheGripperMidTransferIsADrop) {
   const PickPlaceScene s = make_pick_place_scene(3);
   PickPlaceScript script = script_for(s, 3);
   // After the lift (step 4), open the hand: the object falls back to the table instead of reaching the goal.
-  PlanStep open;
-  open.kind = StepKind::Gripper;
-  open.arm = PlanArm::Right;
-  open.command = GripperCommand::Open;
+  plan::PlanStep open;
+  open.kind = plan::StepKind::Gripper;
+  open.arm = plan::PlanArm::Right;
+  open.command = plan::GripperCommand::Open;
   open.duration = 0.4;
   open.object = "a";
   script.plan.steps.insert(script.plan.steps.begin() + 5, open);
@@ -117,12 +117,12 @@ TEST(PickPlace, SweepingABystanderOffTheTableIsCollateralDamage) {
     prev = r.solutions.front();
     rows.emplace_back(prev->data(), prev->data() + 7);
   }
-  HybridPlan plan;
-  plan.problem = {s.problem.name, problem_hash(s.problem)};
+  plan::HybridPlan plan;
+  plan.problem = {s.problem.name, plan::problem_hash(s.problem)};
   plan.initial.arm[1] = rows.front();
-  PathTimingLimits fast;
+  plan::PathTimingLimits fast;
   fast.max_joint_speed = 3.0;
-  PlanStep sweep = timed_trajectory(PlanArm::Right, rows, fast);
+  plan::PlanStep sweep = plan::timed_trajectory(plan::PlanArm::Right, rows, fast);
   sweep.action = "(sweep right)";
   plan.steps.push_back(sweep);
   PlanRunner runner(s.problem, RunOptions{});

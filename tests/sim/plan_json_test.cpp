@@ -3,34 +3,34 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 
 namespace htamp::sim {
 namespace {
 
-HybridPlan sample_plan() {
-  HybridPlan p;
+plan::HybridPlan sample_plan() {
+  plan::HybridPlan p;
   p.problem = {"demo", "fnv1a64:0123456789abcdef"};
   p.initial.arm[0] = {0, 1, 2, 3, 4, 5, 6};
   p.initial.gripper[1] = 0.025;
-  PlanStep t;
-  t.kind = StepKind::Trajectory;
-  t.arm = PlanArm::Right;
+  plan::PlanStep t;
+  t.kind = plan::StepKind::Trajectory;
+  t.arm = plan::PlanArm::Right;
   t.action = "(move right q0 q1)";
   t.action_index = 0;
   t.times = {0.0, 0.5};
   t.positions = {{0, 0, 0, 0, 0, 0, 0}, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}};
   t.velocities = {{0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0}};
   p.steps.push_back(t);
-  PlanStep g;
-  g.kind = StepKind::Gripper;
-  g.arm = PlanArm::Right;
-  g.command = GripperCommand::Close;
+  plan::PlanStep g;
+  g.kind = plan::StepKind::Gripper;
+  g.arm = plan::PlanArm::Right;
+  g.command = plan::GripperCommand::Close;
   g.object = "a";
   g.duration = 0.8;
   p.steps.push_back(g);
-  PlanStep w;
-  w.kind = StepKind::Wait;
+  plan::PlanStep w;
+  w.kind = plan::StepKind::Wait;
   w.duration = 0.25;
   p.steps.push_back(w);
   return p;
@@ -38,7 +38,7 @@ HybridPlan sample_plan() {
 
 std::string error_of(const std::string& text) {
   try {
-    parse_plan_json(text, "plan.json");
+    plan::parse_plan_json(text, "plan.json");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -46,17 +46,17 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(PlanJson, RoundTrips) {
-  HybridPlan p = sample_plan();
-  HybridPlan q = parse_plan_json(plan_to_json(p), "mem");
+  plan::HybridPlan p = sample_plan();
+  plan::HybridPlan q = plan::parse_plan_json(plan::plan_to_json(p), "mem");
   EXPECT_EQ(q.problem.name, "demo");
   EXPECT_EQ(q.problem.hash, p.problem.hash);
   ASSERT_EQ(q.steps.size(), 3u);
-  EXPECT_EQ(q.steps[0].kind, StepKind::Trajectory);
-  EXPECT_EQ(q.steps[0].arm, PlanArm::Right);
+  EXPECT_EQ(q.steps[0].kind, plan::StepKind::Trajectory);
+  EXPECT_EQ(q.steps[0].arm, plan::PlanArm::Right);
   EXPECT_EQ(q.steps[0].action, "(move right q0 q1)");
   EXPECT_EQ(q.steps[0].positions, p.steps[0].positions);
   EXPECT_EQ(q.steps[0].velocities, p.steps[0].velocities);
-  EXPECT_EQ(q.steps[1].command, GripperCommand::Close);
+  EXPECT_EQ(q.steps[1].command, plan::GripperCommand::Close);
   EXPECT_EQ(q.steps[1].object, "a");
   EXPECT_DOUBLE_EQ(q.steps[1].duration, 0.8);
   EXPECT_EQ(q.initial.arm[0], p.initial.arm[0]);

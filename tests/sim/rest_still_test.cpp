@@ -21,7 +21,7 @@ double worst_drift(const scene::Problem& problem, double seconds) {
   Executor ex(built.model.get(), d.get(), yumi_binding());
   ExecutionOptions opt;
   opt.settle_time = seconds;
-  ExecutionResult r = ex.run(HybridPlan{}, opt);
+  ExecutionResult r = ex.run(plan::HybridPlan{}, opt);
   EXPECT_FALSE(r.diverged);
   const std::vector<ObjectPose> end = object_poses(d.get(), built.index);
   double worst = 0;

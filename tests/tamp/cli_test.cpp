@@ -6,7 +6,7 @@
 
 #include "../run_htamp.h"
 #include "sim/pick_place.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "scene/problem_yaml.h"
 
 namespace {
@@ -24,7 +24,7 @@ TEST(SolveCli, SolvesAndWritesThePlan) {
   EXPECT_NE(out.find("status: solved"), std::string::npos) << out;
   EXPECT_NE(out.find("(putdown rarm a"), std::string::npos) << out;
   EXPECT_NE(out.find("geometric reasoning"), std::string::npos) << out;
-  const htamp::sim::HybridPlan p = htamp::sim::read_plan_file(plan);
+  const htamp::plan::HybridPlan p = htamp::plan::read_plan_file(plan);
   EXPECT_FALSE(p.steps.empty());
 }
 

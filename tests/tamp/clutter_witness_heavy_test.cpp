@@ -7,8 +7,9 @@
 #include <cstdio>
 
 #include "../yumi_model.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/plan_runner.h"
+#include "harness/witnessed_clutter.h"
 #include "tamp/clutter_witness.h"
 
 namespace htamp::tamp {
@@ -23,13 +24,13 @@ void expect_witnesses_hold(int n, uint64_t first_seed, uint64_t last_seed) {
     scene::ClutterParams p;
     p.objects = n;
     p.seed = seed;
-    const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), witnessed_clutter_options());
+    const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), harness::witnessed_clutter_options());
     ++scenes;
     resampled += static_cast<int>(w.variant);
     removals += static_cast<int>(w.witness.removals.size());
     for (const WitnessRemoval& r : w.witness.removals) one_arm += r.one_arm();
     both += w.witness.needs_both_arms();
-    const sim::HybridPlan plan = sim::parse_plan_json(sim::plan_to_json(w.witness.plan), "witness.json");
+    const plan::HybridPlan plan = plan::parse_plan_json(plan::plan_to_json(w.witness.plan), "witness.json");
     sim::PlanRunner runner(w.scene.problem, sim::RunOptions{});
     const sim::Verdict v = runner.run(plan, "witness.json");
     for (const std::string& d : v.damage) ADD_FAILURE() << d;

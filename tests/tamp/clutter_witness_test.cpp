@@ -8,8 +8,9 @@
 
 #include "../yumi_model.h"
 #include "scene/problem_yaml.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/plan_runner.h"
+#include "harness/witnessed_clutter.h"
 #include "tamp/clutter_witness.h"
 
 namespace htamp::tamp {
@@ -21,13 +22,13 @@ WitnessedClutter witnessed(int n, uint64_t seed) {
   scene::ClutterParams p;
   p.objects = n;
   p.seed = seed;
-  return generate_witnessed_clutter(p, yumi(), witnessed_clutter_options());
+  return generate_witnessed_clutter(p, yumi(), harness::witnessed_clutter_options());
 }
 
 // The witness as a file would carry it, executed on the scene as a file would carry it.
 sim::Verdict run_from_files(const WitnessedClutter& w) {
   const scene::Problem problem = scene::load_problem_string(scene::write_problem_yaml(w.scene.problem), "c.yaml");
-  const sim::HybridPlan plan = sim::parse_plan_json(sim::plan_to_json(w.witness.plan), "witness.json");
+  const plan::HybridPlan plan = plan::parse_plan_json(plan::plan_to_json(w.witness.plan), "witness.json");
   sim::PlanRunner runner(problem, sim::RunOptions{});
   return runner.run(plan, "witness.json");
 }
@@ -59,7 +60,7 @@ TEST(ClutterWitness, TwentyFiveObjectsWitnessHoldsInPhysics) { expect_witness_ho
 TEST(ClutterWitness, SameSeedSameSceneAndWitness) {
   const WitnessedClutter a = witnessed(15, 4), b = witnessed(15, 4);
   EXPECT_EQ(scene::write_problem_yaml(a.scene.problem), scene::write_problem_yaml(b.scene.problem));
-  EXPECT_EQ(sim::plan_to_json(a.witness.plan), sim::plan_to_json(b.witness.plan));
+  EXPECT_EQ(plan::plan_to_json(a.witness.plan), plan::plan_to_json(b.witness.plan));
 }
 
 // A scene whose only witness the judge refuses is replaced by the seed's next variant; the reasons are kept.
@@ -69,14 +70,14 @@ TEST(ClutterWitness, RefusedWitnessMovesOnToTheNextVariant) {
   p.seed = 5;
   WitnessedClutterOptions o;
   int calls = 0;
-  o.judge = [&calls](const scene::Problem&, const sim::HybridPlan&) { return ++calls == 1 ? "refused" : ""; };
+  o.judge = [&calls](const scene::Problem&, const plan::HybridPlan&) { return ++calls == 1 ? "refused" : ""; };
   const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), o);
   EXPECT_GE(w.variant, 1u);
   ASSERT_FALSE(w.rejected.empty());
   EXPECT_NE(w.rejected.back().find("refused"), std::string::npos);
   EXPECT_NE(w.scene.problem.name.find("_v"), std::string::npos) << w.scene.problem.name;
   o.max_variants = 1;
-  o.judge = [](const scene::Problem&, const sim::HybridPlan&) { return std::string("refused"); };
+  o.judge = [](const scene::Problem&, const plan::HybridPlan&) { return std::string("refused"); };
   EXPECT_THROW(generate_witnessed_clutter(p, yumi(), o), InputError);
 }
 

@@ -9,7 +9,7 @@
 #include "../yumi_model.h"
 #include "scene/clutter.h"
 #include "sim/pick_place.h"
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 #include "sim/plan_runner.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/htamp_planner.h"
@@ -36,7 +36,7 @@ TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
   EXPECT_TRUE(starts_with(r.plan[2], "(moveholding rarm a"));
   EXPECT_TRUE(starts_with(r.plan[3], "(putdown rarm a"));
   // The plan round-trips through its JSON form, and the physics says the goal holds.
-  const sim::HybridPlan plan = sim::parse_plan_json(sim::plan_to_json(r.hybrid), "plan.json");
+  const plan::HybridPlan plan = plan::parse_plan_json(plan::plan_to_json(r.hybrid), "plan.json");
   sim::PlanRunner runner(s.problem, sim::RunOptions{});
   const sim::Verdict v = runner.run(plan, "plan.json");
   EXPECT_TRUE(v.goal_met);
@@ -51,7 +51,7 @@ TEST(Htamp, SameSeedSamePlan) {
   const HtampResult b = solve_htamp(s.problem, yumi(), o);
   ASSERT_EQ(a.status, HtampResult::Status::Solved);
   EXPECT_EQ(a.plan, b.plan);
-  EXPECT_EQ(sim::plan_to_json(a.hybrid), sim::plan_to_json(b.hybrid));
+  EXPECT_EQ(plan::plan_to_json(a.hybrid), plan::plan_to_json(b.hybrid));
 }
 
 TEST(Htamp, HeuristicLearnsThatTheRingBlocksTheTarget) {

@@ -1,9 +1,9 @@
-#include "sim/problem_hash.h"
+#include "plan/problem_hash.h"
 
 #include "core/fingerprint.h"
 #include "scene/problem_yaml.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 std::string problem_hash(const scene::Problem& problem) {
   scene::Problem canonical = problem;
@@ -11,4 +11,4 @@ std::string problem_hash(const scene::Problem& problem) {
   return fnv1a64_fingerprint(scene::write_problem_yaml(canonical));
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

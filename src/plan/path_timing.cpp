@@ -1,9 +1,9 @@
-#include "sim/path_timing.h"
+#include "plan/path_timing.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace htamp::sim {
+namespace htamp::plan {
 namespace {
 
 double smoothstep(double tau) { return tau * tau * (3 - 2 * tau); }
@@ -70,4 +70,4 @@ PlanStep timed_trajectory(PlanArm arm, const std::vector<std::vector<double>>& w
   return s;
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

@@ -1,4 +1,4 @@
-#include "sim/plan_json.h"
+#include "plan/plan_json.h"
 
 #include <climits>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "core/file.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 namespace {
 
 using nlohmann::json;
@@ -363,4 +363,4 @@ void write_plan_file(const HybridPlan& plan, const std::string& path) {
   out << plan_to_json(plan);
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

@@ -4,9 +4,9 @@
 
 #include <vector>
 
-#include "sim/plan.h"
+#include "plan/plan.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 struct PathTimingLimits {
   double max_joint_speed = 0.6;  // rad/s, every joint
@@ -19,4 +19,4 @@ struct PathTimingLimits {
 PlanStep timed_trajectory(PlanArm arm, const std::vector<std::vector<double>>& waypoints,
                           const PathTimingLimits& limits = {});
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

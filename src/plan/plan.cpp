@@ -1,6 +1,6 @@
-#include "sim/plan.h"
+#include "plan/plan.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 const char* plan_arm_name(PlanArm arm) {
   switch (arm) {
@@ -27,4 +27,4 @@ double HybridPlan::duration() const {
   return total;
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

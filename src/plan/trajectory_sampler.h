@@ -3,9 +3,9 @@
 
 #include <vector>
 
-#include "sim/plan.h"
+#include "plan/plan.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 struct Setpoint {
   std::vector<double> position;
@@ -16,4 +16,4 @@ struct Setpoint {
 // before 0 or after the end clamp to the first or last sample (with zero velocity).
 void sample_trajectory(const PlanStep& step, double t, Setpoint& out);
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 enum class PlanArm { Left, Right, Both };
 enum class StepKind { Trajectory, Gripper, Wait };
@@ -43,7 +43,7 @@ struct PlanStep {
 // problem it is given.
 struct PlanProblemRef {
   std::string name;
-  std::string hash;  // sim::problem_hash() of the problem
+  std::string hash;  // plan::problem_hash() of the problem
 };
 
 // The robot's configuration when the plan starts; the executor puts the robot there before step 0.
@@ -66,4 +66,4 @@ struct HybridPlan {
 // A gripper step: open to `opening` (m per finger; nullopt: fully) or close, taking `duration` seconds.
 PlanStep gripper_step(PlanArm arm, GripperCommand cmd, std::optional<double> opening, double duration);
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

@@ -1,8 +1,8 @@
-#include "sim/trajectory_sampler.h"
+#include "plan/trajectory_sampler.h"
 
 #include <algorithm>
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 void sample_trajectory(const PlanStep& step, double t, Setpoint& out) {
   const std::size_t width = step.positions.front().size();
@@ -41,4 +41,4 @@ void sample_trajectory(const PlanStep& step, double t, Setpoint& out) {
   }
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

@@ -6,10 +6,10 @@
 
 #include "scene/problem.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 // "fnv1a64:<16 hex digits>" of the problem's canonical YAML (scene::write_problem_yaml), so it depends on
 // what the problem says, not on how its file was formatted.
 std::string problem_hash(const scene::Problem& problem);
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "sim/plan.h"
+#include "plan/plan.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 
 // Parses and checks the structure of a plan (shapes, kinds, increasing times). Names of joints and objects
 // are checked later against the model (sim::check_plan_against_model). Throws htamp::InputError with
@@ -16,4 +16,4 @@ HybridPlan read_plan_file(const std::string& path);
 std::string plan_to_json(const HybridPlan& plan);  // pretty-printed, round-trips through parse_plan_json
 void write_plan_file(const HybridPlan& plan, const std::string& path);
 
-}  // namespace htamp::sim
+}  // namespace htamp::plan
