@@ -131,16 +131,17 @@ std::string ExecutionMonitor::correct(plan::PlanStep& step, int arm, const Pose&
   const std::size_t n = step.positions.size();
   for (const std::vector<double>& row : step.positions)
     if (row.size() != geometry::kArmDof) return "not a one-arm motion";
+  std::vector<Pose> planned_tcp;  // per row, the hand where the plan has it
+  planned_tcp.reserve(n);
+  for (const std::vector<double>& row : step.positions) planned_tcp.push_back(ik.kinematics().tcp(row_config(row, 0)));
   // Fading out, the correction stays whole while the hand is within full_correction_distance of where
   // the motion starts (the fingers still beside the part), then shrinks to nothing at its last row, where
   // the next planned motion begins.
   std::size_t whole = n;  // rows before this one keep the whole correction
   if (fade_out) {
-    const Eigen::Vector3d from = ik.kinematics().tcp(row_config(step.positions.front(), 0)).translation();
     whole = 0;
-    while (whole + 1 < n &&
-           (ik.kinematics().tcp(row_config(step.positions[whole], 0)).translation() - from).norm() <
-               options_.full_correction_distance)
+    while (whole + 1 < n && (planned_tcp[whole].translation() - planned_tcp.front().translation()).norm() <
+                                options_.full_correction_distance)
       ++whole;
   }
   for (std::size_t k = 0; k < n; ++k) {
@@ -149,7 +150,7 @@ std::string ExecutionMonitor::correct(plan::PlanStep& step, int arm, const Pose&
         k < whole ? 1.0 : 1.0 - static_cast<double>(k - whole + 1) / static_cast<double>(n - whole);
     const Pose ck = Eigen::Translation3d(w * c.translation()) * Eigen::AngleAxisd(w * yaw, Eigen::Vector3d::UnitZ());
     geometry::IkRequest r;
-    r.target = ck * ik.kinematics().tcp(planned);
+    r.target = ck * planned_tcp[k];
     r.preferred = k == 0 ? planned : previous;
     // Millimetres from a planned row: the neighbouring row is the seed, and restarts must stay near it.
     r.max_attempts = 8;
