@@ -125,7 +125,7 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
   return p.out;
 }
 
-bool GeometricChecker::reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, long& counter) {
+bool GeometricChecker::reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, Learned kind) {
   for (const auto& f : facts)
     if (f && !p.s.test(*f)) p.out.facts_to_add.push_back(*f);
   if (ctx_.log)
@@ -133,11 +133,15 @@ bool GeometricChecker::reject(Pass& p, const std::vector<std::optional<task::Fac
       std::fprintf(ctx_.log, "  learn %s\n", ctx_.geometry.task().fact_name(f).c_str());
   if (p.out.facts_to_add.empty()) return false;
   stats_.facts += static_cast<long>(p.out.facts_to_add.size());
-  if (ctx_.lemmas && keep_ && &counter == &stats_.iscrit)
+  if (ctx_.lemmas && keep_ && kind == Learned::IsCrit)
     for (task::FactId f : p.out.facts_to_add) ctx_.lemmas->learn(placement_, f);
   p.out.accepted = false;
   ++stats_.rejections;
-  ++counter;
+  switch (kind) {
+    case Learned::IsCrit: ++stats_.iscrit; break;
+    case Learned::UnReach: ++stats_.unreach; break;
+    case Learned::Infeas: ++stats_.infeas; break;
+  }
   return true;
 }
 
@@ -158,7 +162,7 @@ bool GeometricChecker::check_move(Pass& p, const ActionRef& r) {
   clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
   const reasoning::ReachAnswer ans = ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
   if (ans.ok) return false;
-  if (ans.blockers.empty()) return reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach);
+  if (ans.blockers.empty()) return reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach);
   // Blockers where the state has them are critical; blockers only the relaxed plan carried there say that
   // their new place is bad: it is sampled again.
   std::vector<std::optional<task::FactId>> facts;
@@ -168,14 +172,14 @@ bool GeometricChecker::check_move(Pass& p, const ActionRef& r) {
     if (p.carried.find(b) == p.carried.end()) facts.push_back(g.iscrit(b, r.object, r.to_slot, r.arm));
     else misplaced.push_back(b);
   }
-  if (reject(p, facts, stats_.iscrit)) return true;
+  if (reject(p, facts, Learned::IsCrit)) return true;
   if (!misplaced.empty() && p.may_resample) {
     resample(p, misplaced);
     return true;
   }
   std::vector<std::optional<task::FactId>> infeas;
   for (int b : misplaced) infeas.push_back(g.infeas(b, p.carried[b]));
-  return reject(p, infeas, stats_.infeas);  // nothing new to learn: let the search find out
+  return reject(p, infeas, Learned::Infeas);  // nothing new to learn: let the search find out
 }
 
 bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
@@ -212,8 +216,8 @@ bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
       }
       // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
       if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) return false;
-      return placed ? reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, stats_.unreach)
-                    : reject(p, {g.infeas(r.object, r.to_slot)}, stats_.infeas);
+      return placed ? reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach)
+                    : reject(p, {g.infeas(r.object, r.to_slot)}, Learned::Infeas);
     }
     to = ctx_.slots.pose(r.object, r.to_slot);
   } else {
@@ -229,9 +233,9 @@ bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
       for (const std::string& b : t.blockers)
         if (b != ctx_.problem.movable[r.object].name)
           facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
-      if (reject(p, facts, stats_.iscrit)) return true;
+      if (reject(p, facts, Learned::IsCrit)) return true;
       return !resampled_on_failure(g.symbolic(), r.object, r.to_slot) &&
-             reject(p, {g.infeas(r.object, r.to_slot)}, stats_.infeas);
+             reject(p, {g.infeas(r.object, r.to_slot)}, Learned::Infeas);
     }
     grasp = t.grasp;
   }

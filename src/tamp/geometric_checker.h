@@ -36,9 +36,10 @@ class GeometricChecker : public task::RelaxedPlanChecker {
   // Alg. 1 for one relaxed action. True: the walk stops here, with p's verdict.
   bool check_move(Pass& p, const ActionRef& r);          // reachability
   bool check_move_holding(Pass& p, const ActionRef& r);  // spatial, then manipulation
-  // Adds the facts not yet in the state; true (rejected) if there were any. `counter`: their kind's count in
-  // stats_ (&stats_.iscrit: they also go to the lemma store).
-  bool reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, long& counter);
+  enum class Learned { IsCrit, UnReach, Infeas };
+  // Adds the facts (all of one kind) not yet in the state; true (rejected) if there were any. They count
+  // in their kind's stats_, and isCrit facts also go to the lemma store.
+  bool reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, Learned kind);
   // Forgets the slots the relaxed plan carried `misplaced` to, so that the caller samples them again.
   void resample(Pass& p, const std::vector<int>& misplaced);
 
