@@ -70,7 +70,7 @@ add_compile_definitions(
 #   reasoning, tamp  relaxed geometric reasoning; the HTAMP planner
 #   baselines the paper's comparison planners Ap1 and Ap2
 #   harness   experiment sweeps and reports
-set(HTAMP_LAYERS core pddl task geometry collision motion scene plan sim render reasoning tamp baselines harness)
+set(HTAMP_LAYERS core pddl task geometry collision motion scene plan script sim render reasoning tamp baselines harness)
 
 enable_testing()
 add_subdirectory(src)

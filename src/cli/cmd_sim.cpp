@@ -16,8 +16,8 @@
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "geometry/robot_model.h"
-#include "sim/pick_place.h"
-#include "sim/rrt_free_motion.h"
+#include "script/pick_place.h"
+#include "script/rrt_free_motion.h"
 #include "plan/plan_json.h"
 #include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
@@ -170,21 +170,21 @@ void register_render(CLI::App& app, CommandContext& ctx) {
 
 // One seeded pick-and-place: scene, script, physics. Throws InputError if the script finds no plan.
 struct PickPlaceRun {
-  sim::PickPlaceScene scene;
-  sim::PickPlaceScript script;
+  script::PickPlaceScene scene;
+  script::PickPlaceScript script;
   sim::Verdict verdict;
 };
 
 PickPlaceRun run_pick_place(uint64_t seed, const sim::RunOptions& ro, const geometry::RobotModel& robot,
                             const RecordingFlags* recording) {
   PickPlaceRun run;
-  run.scene = sim::make_pick_place_scene(seed);
-  sim::PickPlaceOptions options;
+  run.scene = script::make_pick_place_scene(seed);
+  script::PickPlaceOptions options;
   options.seed = seed;
   // Free motions (to the pre-grasp, the transfer, back home) by RRT-Connect around the table and objects.
-  sim::RrtFreeMotion motion(run.scene.problem, robot, seed);
+  script::RrtFreeMotion motion(run.scene.problem, robot, seed);
   options.motion_planner = &motion;
-  run.script = sim::script_pick_place(run.scene.problem, run.scene.object, run.scene.goal_region, run.scene.arm,
+  run.script = script::script_pick_place(run.scene.problem, run.scene.object, run.scene.goal_region, run.scene.arm,
                                       robot, options);
   if (!run.script.ok) {
     if (!motion.last_failure().empty()) run.script.message += " (last motion planning failure: " + motion.last_failure() + ")";

@@ -5,6 +5,6 @@ add_library(htamp_harness STATIC
   experiment.cpp csv.cpp run_record.cpp paper_results.cpp report.cpp report_files.cpp child_process.cpp
   runs_folder.cpp progress.cpp manifest.cpp first_failing_step.cpp slurm_script.cpp sweep.cpp witnessed_clutter.cpp)
 target_include_directories(htamp_harness PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(htamp_harness PUBLIC htamp_baselines htamp_tamp htamp_render htamp_sim htamp_scene htamp_geometry htamp_core
+target_link_libraries(htamp_harness PUBLIC htamp_baselines htamp_tamp htamp_render htamp_sim htamp_script htamp_scene htamp_geometry htamp_core
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(htamp_harness PRIVATE HTAMP_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -16,7 +16,7 @@
 //       clutter: {objects: 15, seeds: [1, 2, 3, 4, 5]}   # generated scenes (scene/clutter.h)
 //       require: 1.0                                     # minimum success rate (optional)
 //     - label: pick-place
-//       pick_place: {seeds: [1, 2, 3]}                   # one object to a goal region (sim/pick_place.h)
+//       pick_place: {seeds: [1, 2, 3]}                   # one object to a goal region (script/pick_place.h)
 //     - label: tray-shelf
 //       file: ../domains/tray_shelf/tray_shelf.yaml      # relative to the config file
 #pragma once

@@ -29,7 +29,7 @@
 #include "render/frame_recorder.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "plan/plan_json.h"
 #include "sim/execution_monitor.h"
 #include "sim/plan_runner.h"
@@ -93,7 +93,7 @@ scene::Problem make_problem(const ProblemGroup& g, uint64_t scene_seed, const ge
     write_file_atomically(file, scene::write_problem_yaml(p));
     return scene::load_problem_file(file);
   }
-  scene::Problem p = g.source == ProblemGroup::Source::PickPlace ? sim::make_pick_place_scene(scene_seed).problem
+  scene::Problem p = g.source == ProblemGroup::Source::PickPlace ? script::make_pick_place_scene(scene_seed).problem
                                                                  : scene::load_problem_file(g.file);
   objects = static_cast<int>(p.movable.size());
   return p;

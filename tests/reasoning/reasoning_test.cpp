@@ -9,7 +9,7 @@
 #include "geometry/model_paths.h"
 #include "reasoning/reasoner.h"
 #include "scene/clutter.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 
 namespace htamp::reasoning {
 namespace {
@@ -61,7 +61,7 @@ TEST(Reachability, RemovingTheBlockersFreesTheGrasp) {
 }
 
 TEST(Reachability, SameQueryIsAnsweredFromTheCache) {
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
   Reasoner r(s.problem, yumi(), MotionParams{}, 1);
   const WorldView w = initial_world(s.problem);
   const int a = r.object_index("a");
@@ -84,7 +84,7 @@ PlacementRequest request_over(const scene::Region& region, const Eigen::Vector2d
 }
 
 TEST(Spatial, PlacementAvoidsOccupantsAndNamesThem) {
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
   const scene::MovableObject& a = *s.problem.find_movable("a");
   const scene::Region& goal = *s.problem.find_region("goal");
   PlacementRequest req = request_over(goal, goal.size);
@@ -106,7 +106,7 @@ TEST(Spatial, PlacementAvoidsOccupantsAndNamesThem) {
 }
 
 TEST(Spatial, MostClearanceKeepsTheRoomiestClearSample) {
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
   const scene::MovableObject& a = *s.problem.find_movable("a");
   const scene::Region& goal = *s.problem.find_region("goal");
   PlacementRequest req = request_over(goal, Eigen::Vector2d(0.3, 0.3));
@@ -139,7 +139,7 @@ TEST(Spatial, MostClearanceKeepsTheRoomiestClearSample) {
 }
 
 TEST(Manipulation, TransferGraspWorksAtPickAndPlace) {
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(2);
+  const script::PickPlaceScene s = script::make_pick_place_scene(2);
   Reasoner r(s.problem, yumi(), MotionParams{}, 1);
   const WorldView w = initial_world(s.problem);
   const int a = r.object_index("a");
@@ -240,7 +240,7 @@ TEST(Reachability, RemovalDepthIsTheFixpointOverEveryGrasp) {
 TEST(Clearance, TheReasoningSceneKeepsTheRobotOffMovableObjects) {
   // A box near the right gripper at home, `d` from it: within the reasoning scene's clearance it counts as
   // touched, farther away it does not; the table and the robot are checked as before.
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
   scene::Problem p = s.problem;
   p.movable.erase(std::remove_if(p.movable.begin(), p.movable.end(), [](const scene::MovableObject& m) { return m.name != "a"; }),
                   p.movable.end());

@@ -5,10 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "sim/execution_monitor.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "sim/plan_runner.h"
 #include "plan/problem_hash.h"
-#include "sim/rrt_free_motion.h"
+#include "script/rrt_free_motion.h"
 #include "../yumi_model.h"
 
 namespace htamp::sim {
@@ -17,17 +17,17 @@ namespace {
 using htamp::testing::yumi;
 
 struct Scripted {
-  PickPlaceScene scene;
+  script::PickPlaceScene scene;
   plan::HybridPlan plan;
 };
 
 Scripted scripted(uint64_t seed) {
-  Scripted s{make_pick_place_scene(seed), {}};
-  PickPlaceOptions o;
+  Scripted s{script::make_pick_place_scene(seed), {}};
+  script::PickPlaceOptions o;
   o.seed = seed;
-  RrtFreeMotion motion(s.scene.problem, yumi(), seed);
+  script::RrtFreeMotion motion(s.scene.problem, yumi(), seed);
   o.motion_planner = &motion;
-  const PickPlaceScript script = script_pick_place(s.scene.problem, s.scene.object, s.scene.goal_region, s.scene.arm, yumi(), o);
+  const script::PickPlaceScript script = script::script_pick_place(s.scene.problem, s.scene.object, s.scene.goal_region, s.scene.arm, yumi(), o);
   EXPECT_TRUE(script.ok) << script.message;
   s.plan = script.plan;
   return s;

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/grasps.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "sim/plan_runner.h"
 #include "plan/problem_hash.h"
 #include "../yumi_model.h"
@@ -30,10 +30,10 @@ struct OffsetProbe : ExecutionObserver {
 };
 
 TEST(Gripper, ClosingCentresAnOffCentreBox) {
-  PickPlaceScene s = make_pick_place_scene(1);
-  PickPlaceOptions o;
+  script::PickPlaceScene s = script::make_pick_place_scene(1);
+  script::PickPlaceOptions o;
   o.seed = 1;
-  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
+  const script::PickPlaceScript script = script::script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
   ASSERT_TRUE(script.ok) << script.message;
 
   // Move the box 3 mm along the closing direction of the grasp the script chose: the open jaws still clear
@@ -98,11 +98,11 @@ struct HeightProbe : ExecutionObserver {
 };
 
 HeightProbe run_with_release_search(double search) {
-  const PickPlaceScene s = make_pick_place_scene(1);
-  PickPlaceOptions o;
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
+  script::PickPlaceOptions o;
   o.seed = 1;
   o.place_clearance = 0.008;  // planned to let go 8 mm above the table
-  const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
+  const script::PickPlaceScript script = script::script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
   EXPECT_TRUE(script.ok) << script.message;
   RunOptions ro;
   ro.execution.release_search = search;

@@ -2,9 +2,9 @@
 // at least 19 times (the >= 95 % acceptance); results/sim/bench_pick_place.json is the same sweep by the CLI.
 #include <gtest/gtest.h>
 
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "sim/plan_runner.h"
-#include "sim/rrt_free_motion.h"
+#include "script/rrt_free_motion.h"
 
 namespace htamp::sim {
 namespace {
@@ -13,12 +13,12 @@ TEST(PickPlaceSweep, AtLeast19Of20SeedsSucceed) {
   const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::RobotModel::default_urdf_path());
   int successes = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const PickPlaceScene s = make_pick_place_scene(seed);
-    PickPlaceOptions o;
+    const script::PickPlaceScene s = script::make_pick_place_scene(seed);
+    script::PickPlaceOptions o;
     o.seed = seed;
-    RrtFreeMotion motion(s.problem, robot, seed);
+    script::RrtFreeMotion motion(s.problem, robot, seed);
     o.motion_planner = &motion;
-    const PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot, o);
+    const script::PickPlaceScript script = script::script_pick_place(s.problem, s.object, s.goal_region, s.arm, robot, o);
     if (!script.ok) {
       ADD_FAILURE() << "seed " << seed << ": " << script.message;
       continue;

@@ -5,10 +5,10 @@
 
 #include "geometry/ik.h"
 #include "plan/path_timing.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "sim/plan_runner.h"
 #include "plan/problem_hash.h"
-#include "sim/rrt_free_motion.h"
+#include "script/rrt_free_motion.h"
 #include "../yumi_model.h"
 
 namespace htamp::sim {
@@ -17,12 +17,12 @@ namespace {
 using htamp::testing::yumi;
 
 // The script as the CLI runs it: free motions by RRT-Connect.
-PickPlaceScript script_for(const PickPlaceScene& s, uint64_t seed) {
-  PickPlaceOptions o;
+script::PickPlaceScript script_for(const script::PickPlaceScene& s, uint64_t seed) {
+  script::PickPlaceOptions o;
   o.seed = seed;
-  RrtFreeMotion motion(s.problem, yumi(), seed);
+  script::RrtFreeMotion motion(s.problem, yumi(), seed);
   o.motion_planner = &motion;
-  PickPlaceScript script = script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
+  script::PickPlaceScript script = script::script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
   EXPECT_TRUE(script.ok) << script.message;
   return script;
 }
@@ -51,8 +51,8 @@ struct FollowProbe : ExecutionObserver {
 };
 
 TEST(PickPlace, FrictionGraspSucceedsAndObjectFollowsTheTcp) {
-  const PickPlaceScene s = make_pick_place_scene(1);
-  const PickPlaceScript script = script_for(s, 1);
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
+  const script::PickPlaceScript script = script_for(s, 1);
   ASSERT_EQ(script.plan.steps.size(), 10u);
   PlanRunner runner(s.problem, RunOptions{});
   FollowProbe probe;
@@ -65,7 +65,7 @@ TEST(PickPlace, FrictionGraspSucceedsAndObjectFollowsTheTcp) {
 }
 
 TEST(PickPlace, WeldGraspSucceeds) {
-  const PickPlaceScene s = make_pick_place_scene(2);
+  const script::PickPlaceScene s = script::make_pick_place_scene(2);
   RunOptions ro;
   ro.execution.weld_grasps = true;
   PlanRunner runner(s.problem, ro);
@@ -74,8 +74,8 @@ TEST(PickPlace, WeldGraspSucceeds) {
 }
 
 TEST(PickPlace, OpeningTheGripperMidTransferIsADrop) {
-  const PickPlaceScene s = make_pick_place_scene(3);
-  PickPlaceScript script = script_for(s, 3);
+  const script::PickPlaceScene s = script::make_pick_place_scene(3);
+  script::PickPlaceScript script = script_for(s, 3);
   // After the lift (step 4), open the hand: the object falls back to the table instead of reaching the goal.
   plan::PlanStep open;
   open.kind = plan::StepKind::Gripper;
@@ -94,7 +94,7 @@ TEST(PickPlace, OpeningTheGripperMidTransferIsADrop) {
 }
 
 TEST(PickPlace, SweepingABystanderOffTheTableIsCollateralDamage) {
-  PickPlaceScene s = make_pick_place_scene(4);
+  script::PickPlaceScene s = script::make_pick_place_scene(4);
   scene::MovableObject& b = *s.problem.find_movable("b");
   // The bystander stands near the right edge of the table (y = -0.5); the right hand sweeps through it fast.
   b.pose.translation().x() = 0.40;

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "../run_htamp.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "plan/plan_json.h"
 #include "scene/problem_yaml.h"
 
@@ -17,7 +17,7 @@ std::string temp(const std::string& name) { return testing::TempDir() + "/" + na
 
 TEST(SolveCli, SolvesAndWritesThePlan) {
   const std::string problem = temp("pp1.yaml"), plan = temp("pp1.json");
-  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::sim::make_pick_place_scene(1).problem);
+  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
   const htamp::testing::CommandOutcome r = run_htamp("solve " + problem + " --seed 1 --out " + plan);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const std::string& out = r.output;

@@ -9,7 +9,7 @@
 #include "motion/ompl_logging.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "sim/plan_runner.h"
 #include "tamp/htamp_planner.h"
 
@@ -22,7 +22,7 @@ TEST(HtampHeavy, PickPlaceSweepHoldsInPhysics) {
   int ok = 0;
   double worst = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
-    const sim::PickPlaceScene s = sim::make_pick_place_scene(seed);
+    const script::PickPlaceScene s = script::make_pick_place_scene(seed);
     HtampOptions o;
     o.seed = seed;
     const HtampResult r = solve_htamp(s.problem, robot, o);

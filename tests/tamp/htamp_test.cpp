@@ -8,7 +8,7 @@
 
 #include "../yumi_model.h"
 #include "scene/clutter.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 #include "plan/plan_json.h"
 #include "sim/plan_runner.h"
 #include "tamp/geometric_checker.h"
@@ -25,7 +25,7 @@ using htamp::testing::yumi;
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 
 TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  const script::PickPlaceScene s = script::make_pick_place_scene(1);
   HtampOptions o;
   o.seed = 1;
   const HtampResult r = solve_htamp(s.problem, yumi(), o);
@@ -44,7 +44,7 @@ TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
 }
 
 TEST(Htamp, SameSeedSamePlan) {
-  const sim::PickPlaceScene s = sim::make_pick_place_scene(3);
+  const script::PickPlaceScene s = script::make_pick_place_scene(3);
   HtampOptions o;
   o.seed = 7;
   const HtampResult a = solve_htamp(s.problem, yumi(), o);
@@ -86,7 +86,7 @@ TEST(Htamp, HeuristicLearnsThatTheRingBlocksTheTarget) {
 }
 
 TEST(Htamp, UnreachableGoalIsNoPlan) {
-  sim::PickPlaceScene s = sim::make_pick_place_scene(1);
+  script::PickPlaceScene s = script::make_pick_place_scene(1);
   // The goal region moved out of both arms' reach: the reasoning finds no placement.
   scene::Region& goal = s.problem.regions.front();
   goal.pose.translation().x() = 0.74;

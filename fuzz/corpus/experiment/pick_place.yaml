@@ -1,4 +1,4 @@
-# One object to a goal region beside a bystander (sim/pick_place.h), 20 scenes, planned by HTAMP and run in
+# One object to a goal region beside a bystander (script/pick_place.h), 20 scenes, planned by HTAMP and run in
 # MuJoCo. `htamp sweep experiments/pick_place.yaml --out results/htamp/pick_place`
 name: pick-place
 timeout: 60

@@ -1,4 +1,4 @@
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +10,8 @@
 #include "scene/grasps.h"
 #include "plan/path_timing.h"
 #include "plan/problem_hash.h"
-#include "sim/robot_binding.h"
-#include "sim/scene_builder.h"
 
-namespace htamp::sim {
+namespace htamp::script {
 namespace {
 
 using geometry::Arm;
@@ -246,4 +244,4 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
   return out;
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::script

@@ -13,7 +13,7 @@
 #include "scene/problem.h"
 #include "plan/plan.h"
 
-namespace htamp::sim {
+namespace htamp::script {
 
 struct PickPlaceScene {
   scene::Problem problem;      // object "a" on the table, a bystander "b", region "goal"; goal (on-region a goal)
@@ -66,4 +66,4 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
                                   const std::string& region, geometry::Arm arm, const geometry::RobotModel& robot,
                                   const PickPlaceOptions& options);
 
-}  // namespace htamp::sim
+}  // namespace htamp::script

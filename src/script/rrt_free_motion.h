@@ -7,9 +7,9 @@
 #include <memory>
 
 #include "scene/collision_scene.h"
-#include "sim/pick_place.h"
+#include "script/pick_place.h"
 
-namespace htamp::sim {
+namespace htamp::script {
 
 class RrtFreeMotion : public FreeMotionPlanner {
  public:
@@ -36,4 +36,4 @@ class RrtFreeMotion : public FreeMotionPlanner {
   std::string last_failure_;
 };
 
-}  // namespace htamp::sim
+}  // namespace htamp::script

@@ -1,9 +1,9 @@
-#include "sim/rrt_free_motion.h"
+#include "script/rrt_free_motion.h"
 
 #include "core/error.h"
 #include "motion/arm_motion_planner.h"
 
-namespace htamp::sim {
+namespace htamp::script {
 
 using geometry::Arm;
 using geometry::ArmConfig;
@@ -51,4 +51,4 @@ void RrtFreeMotion::object_placed(const std::string& object, const Pose& world_T
   scene_.world.set_object_pose(id, world_T_object);
 }
 
-}  // namespace htamp::sim
+}  // namespace htamp::script
