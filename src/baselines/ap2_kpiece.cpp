@@ -15,7 +15,8 @@
 
 #include "core/stopwatch.h"
 #include "scene/grasps.h"
-#include "scene/random.h"
+#include "core/random.h"
+#include "core/seed.h"
 #include "sim/executor.h"
 #include "plan/problem_hash.h"
 #include "sim/verdict.h"
@@ -31,14 +32,6 @@ using Pose = scene::Pose;
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 const char* kArmName[2] = {"left", "right"};
-
-// SplitMix64: one seed into decorrelated streams (KPIECE's own generator, the control sampler).
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 double* values(ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
@@ -62,7 +55,7 @@ class Ap2Search {
  public:
   Ap2Search(const scene::Problem& problem, const std::string& target, const Ap2Options& options)
       : problem_(problem), options_(options), propagator_(problem, options.propagator),
-        scratch_(sim::make_data(propagator_.model())), random_(mix(options.seed ^ 0x5eed)) {
+        scratch_(sim::make_data(propagator_.model())), random_(splitmix64(options.seed ^ 0x5eed)) {
     const scene::MovableObject* t = problem.find_movable(target);
     target_ = t;
     grasps_ = scene::object_grasps(problem, *t);
@@ -76,7 +69,7 @@ class Ap2Search {
 
   MujocoPropagator& propagator() { return propagator_; }
   const Ap2Options& options() const { return options_; }
-  scene::SeededRandom& random() { return random_; }
+  Random& random() { return random_; }
   long spent() const { return propagator_.propagations() + test_propagations_; }
   long grasp_tests() const { return grasp_tests_; }
   bool has_grasps() const { return !grasps_.empty(); }
@@ -243,7 +236,7 @@ class Ap2Search {
   Ap2Options options_;
   MujocoPropagator propagator_;
   sim::DataPtr scratch_;
-  scene::SeededRandom random_;
+  Random random_;
   const scene::MovableObject* target_ = nullptr;
   std::vector<scene::Grasp> grasps_;
   int target_qpos_ = 0;
@@ -312,7 +305,7 @@ class SteeringControlSampler : public oc::ControlSampler {
 
  private:
   double gaussian() {  // Box-Muller on the portable uniform source
-    const double u = 1.0 - search_.random().uniform(), v = search_.random().uniform();
+    const double u = 1.0 - search_.random().unit(), v = search_.random().unit();
     return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * v);
   }
   Ap2Search& search_;
@@ -342,7 +335,7 @@ class GraspGoal : public ob::Goal {
 class SeededKpiece : public oc::KPIECE1 {
  public:
   SeededKpiece(const oc::SpaceInformationPtr& si, uint64_t seed) : oc::KPIECE1(si) {
-    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(mix(seed)));
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(splitmix64(seed)));
   }
 };
 

@@ -9,7 +9,8 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <random>
+#include "core/random.h"
+#include "core/statistics.h"
 #include <string>
 #include <vector>
 
@@ -124,19 +125,13 @@ struct BenchIkArgs {
   std::string urdf, out;
 };
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
-}
-
 // IK on TCP poses from FK of uniformly random in-limit configurations, arms alternating. Default request
 // (tolerances 0.1 mm / 1 mrad, 64 restarts); per-pose restart seed = seed + i.
 void run_bench_ik(const BenchIkArgs& a, CommandContext& ctx) {
   if (a.count < 1) throw InputError("bench ik: --count must be at least 1");
   const auto model = geometry::RobotModel::from_urdf_file(model_path(a.urdf));
   const geometry::IkSolver solvers[2] = {{model, Arm::Left}, {model, Arm::Right}};
-  std::mt19937_64 rng(a.seed);
+  Random rng(a.seed);
   std::vector<double> micros, attempts;
   int solved = 0;
   double max_pos = 0, max_rot = 0;
@@ -144,7 +139,7 @@ void run_bench_ik(const BenchIkArgs& a, CommandContext& ctx) {
     const geometry::IkSolver& s = solvers[i % 2];
     const auto& c = s.kinematics().chain();
     ArmConfig q;
-    for (int k = 0; k < geometry::kArmDof; ++k) q[k] = std::uniform_real_distribution<double>(c.lower[k], c.upper[k])(rng);
+    for (int k = 0; k < geometry::kArmDof; ++k) q[k] = rng.uniform_canonical(c.lower[k], c.upper[k]);
     geometry::IkRequest r;
     r.target = s.kinematics().tcp(q);
     r.seed = a.seed + static_cast<uint64_t>(i);
@@ -175,11 +170,11 @@ void run_bench_ik(const BenchIkArgs& a, CommandContext& ctx) {
               {"success_rate", static_cast<double>(solved) / a.count},
               {"max_position_error_m", max_pos},
               {"max_orientation_error_rad", max_rot},
-              {"median_us", percentile(micros, 0.5)},
-              {"p95_us", percentile(micros, 0.95)},
-              {"max_us", percentile(micros, 1.0)},
-              {"median_restarts", percentile(attempts, 0.5)},
-              {"p95_restarts", percentile(attempts, 0.95)},
+              {"median_us", quantile(micros, 0.5)},
+              {"p95_us", quantile(micros, 0.95)},
+              {"max_us", quantile(micros, 1.0)},
+              {"median_restarts", quantile(attempts, 0.5)},
+              {"p95_restarts", quantile(attempts, 0.95)},
               {"fk_tcp_ns", fk_ns},
               {"fk_checksum", sink}};
   const std::string text = out.dump(2);

@@ -8,7 +8,8 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
-#include <random>
+#include "core/random.h"
+#include "core/statistics.h"
 #include <sstream>
 
 #include "cli/command.h"
@@ -66,20 +67,11 @@ struct TableWorld {
   }
 };
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = p * (v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
 // Start and goal for one arm: collision-free top pre-grasps above two objects, TCPs at least min_apart.
 // Objects on the arm's side of the table or in the middle (|y| <= 0.25 on the far side): each arm's goals lie
 // where the model's workspace says it reaches (geometry/yumi_constants.h), not deep on the other arm's side.
 bool pick_endpoints(CollisionWorld& world, Arm arm, const std::vector<collision::ObjectId>& all_objects,
-                    std::mt19937_64& rng, double min_apart, ArmConfig& start, ArmConfig& goal) {
+                    Random& rng, double min_apart, ArmConfig& start, ArmConfig& goal) {
   const geometry::ArmKinematics kin(world.model(), arm);
   const std::vector<collision::ObjectId> objects = motion::objects_on_arm_side(world, arm, all_objects);
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -134,7 +126,7 @@ void run_demo(const DemoArgs& args, CommandContext& ctx) {
   motion::ArmMotionPlanner planner(world, po);
   int worst = kOk;
   for (Arm arm : {Arm::Left, Arm::Right}) {
-    std::mt19937_64 rng(args.seed * 7919 + static_cast<uint64_t>(geometry::arm_index(arm)));
+    Random rng(args.seed * 7919 + static_cast<uint64_t>(geometry::arm_index(arm)));
     ArmConfig start, goal;
     std::cout << "\n[" << geometry::arm_name(arm) << " arm]\n";
     if (!pick_endpoints(world, arm, scene.objects, rng, 0.2, start, goal)) {
@@ -191,13 +183,12 @@ struct BenchCollisionArgs {
   std::string out;
 };
 
-geometry::RobotState random_state(const geometry::RobotModel& model, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+geometry::RobotState random_state(const geometry::RobotModel& model, Random& rng) {
   geometry::RobotState s;
   for (Arm a : {Arm::Left, Arm::Right}) {
     const geometry::ArmChain& c = model.arm(a);
-    for (int k = 0; k < geometry::kArmDof; ++k) s.q(a)[k] = c.lower[k] + unit(rng) * (c.upper[k] - c.lower[k]);
-    s.gripper[geometry::arm_index(a)] = 0.025 * unit(rng);
+    for (int k = 0; k < geometry::kArmDof; ++k) s.q(a)[k] = c.lower[k] + rng.canonical() * (c.upper[k] - c.lower[k]);
+    s.gripper[geometry::arm_index(a)] = 0.025 * rng.canonical();
   }
   return s;
 }
@@ -215,7 +206,7 @@ void run_bench_collision(const BenchCollisionArgs& args, CommandContext& ctx) {
       << world.model().links().size() << " links, allowed pairs " << setup.allowed->allowed_pair_count()
       << "; single thread, FirstHit unless noted\n\n";
 
-  std::mt19937_64 rng(args.seed);
+  Random rng(args.seed);
   std::vector<geometry::RobotState> random_states;
   for (int i = 0; i < args.checks; ++i) random_states.push_back(random_state(world.model(), rng));
   // Free states: both grippers a few cm above objects (IK), whole robot collision-free.
@@ -276,12 +267,11 @@ void run_bench_collision(const BenchCollisionArgs& args, CommandContext& ctx) {
   });
   out << "hypothetical object moves (what the heuristic does):\n";
   world.set_robot_state(free_states[0]);
-  std::uniform_real_distribution<double> ux(0.25, 0.62), uy(-0.45, 0.45);
   std::vector<geometry::Pose> poses;
   for (int i = 0; i < n; ++i) {
     geometry::Pose p = world.object_pose(scene.objects[0]);
-    p.translation().x() = ux(rng);
-    p.translation().y() = uy(rng);
+    p.translation().x() = rng.uniform_canonical(0.25, 0.62);
+    p.translation().y() = rng.uniform_canonical(-0.45, 0.45);
     poses.push_back(p);
   }
   time_loop("check_object_at(random table pose), AllObjects", n,
@@ -334,7 +324,7 @@ void run_bench_motion(const BenchMotionArgs& args, CommandContext& ctx) {
     CollisionWorld& world = tw.world;
     const motion::TableScene& scene = tw.scene;
     const Arm arm = i % 2 == 0 ? Arm::Left : Arm::Right;
-    std::mt19937_64 rng(qseed);
+    Random rng(qseed);
     motion::MotionQuery q;
     q.arm = arm;
     q.seed = qseed;
@@ -382,17 +372,17 @@ void run_bench_motion(const BenchMotionArgs& args, CommandContext& ctx) {
                 args.budget);
   out << format("time per query (planning + shortcutting; failures count as the cut-off):\n"
                 "  median %.1f ms, p95 %.1f ms, max %.1f ms, mean %.1f ms\n",
-                percentile(total_ms, 0.5), percentile(total_ms, 0.95), percentile(total_ms, 1.0),
+                quantile(total_ms, 0.5), quantile(total_ms, 0.95), quantile(total_ms, 1.0),
                 run ? std::accumulate(total_ms.begin(), total_ms.end(), 0.0) / run : 0.0);
-  out << format("RRT-Connect alone: median %.1f ms, p95 %.1f ms\n", percentile(plan_ms, 0.5), percentile(plan_ms, 0.95));
+  out << format("RRT-Connect alone: median %.1f ms, p95 %.1f ms\n", quantile(plan_ms, 0.5), quantile(plan_ms, 0.95));
   out << format("queries that needed a search (%zu): median %.1f ms, p95 %.1f ms (planning + shortcutting)\n",
-                searched_ms.size(), percentile(searched_ms, 0.5), percentile(searched_ms, 0.95));
+                searched_ms.size(), quantile(searched_ms, 0.5), quantile(searched_ms, 0.95));
   out << format("solved by the straight segment (no search): %d; waypoints before/after shortcutting: %.1f / %.1f "
                 "(mean over solved)\n",
                 direct, solved ? raw_wp / solved : 0.0, solved ? wp / solved : 0.0);
   out << format("collision checks per query: %.0f (mean)\n", run ? static_cast<double>(checks) / run : 0.0);
   for (const std::string& f : failures) out << "  failed: " << f << "\n";
-  const bool met = run > 0 && 100.0 * solved / run >= 99.0 && percentile(total_ms, 0.5) <= 20.0;
+  const bool met = run > 0 && 100.0 * solved / run >= 99.0 && quantile(total_ms, 0.5) <= 20.0;
   out << format("\ntargets (>= 99%% success, median <= 20 ms): %s\n", met ? "met" : "NOT met");
   std::cout << out.str();
   write_out(args.out, out.str());

@@ -15,6 +15,7 @@
 #include "cli/command.h"
 #include "core/error.h"
 #include "core/file.h"
+#include "core/statistics.h"
 #include "pddl/parser.h"
 #include "task/plan_validator.h"
 #include "task/solve.h"
@@ -112,13 +113,6 @@ int instance_number(const fs::path& p) {
   } catch (...) {
     return 0;
   }
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 void run_bench(const BenchArgs& args, CommandContext& ctx) {

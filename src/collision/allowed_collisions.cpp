@@ -2,8 +2,8 @@
 
 #include <map>
 #include <numeric>
-#include <random>
 
+#include "core/random.h"
 #include "collision/collision_world.h"
 #include "geometry/yumi_constants.h"
 
@@ -107,15 +107,14 @@ AllowedCollisions compute_allowed_collisions(const geometry::RobotModel& model,
     for (const auto& [a, b] : world.robot_contacts()) acm.allow(a, b);
   }
 
-  std::mt19937_64 rng(options.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Random rng(options.seed);
   std::map<std::pair<int, int>, int> hits;
   for (int i = 0; i < options.samples; ++i) {
     geometry::RobotState s;
     for (Arm a : {Arm::Left, Arm::Right}) {
       const geometry::ArmChain& c = model.arm(a);
-      for (int k = 0; k < geometry::kArmDof; ++k) s.q(a)[k] = c.lower[k] + unit(rng) * (c.upper[k] - c.lower[k]);
-      s.gripper[geometry::arm_index(a)] = unit(rng) * kMaxGripperOpening;
+      for (int k = 0; k < geometry::kArmDof; ++k) s.q(a)[k] = c.lower[k] + rng.canonical() * (c.upper[k] - c.lower[k]);
+      s.gripper[geometry::arm_index(a)] = rng.canonical() * kMaxGripperOpening;
     }
     world.set_robot_state(s);
     for (const auto& pair : world.robot_contacts()) ++hits[pair];

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
+
+#include "core/random.h"
 
 namespace htamp::geometry {
 namespace {
@@ -18,10 +19,6 @@ Vector6 pose_error(const Pose& current, const Pose& target) {
   e.tail<3>() = aa.angle() * aa.axis();
   return e;
 }
-
-// Uniform in [0, 1) from the top 53 bits, so restarts are the same on every standard library
-// (std::uniform_real_distribution is not specified bit for bit).
-double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 double max_abs_diff(const ArmConfig& a, const ArmConfig& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
@@ -94,7 +91,7 @@ bool IkSolver::descend(ArmConfig& q, const IkRequest& r) const {
 IkResult IkSolver::solve(const IkRequest& r) const {
   IkResult result;
   const ArmChain& c = kin_.chain();
-  std::mt19937_64 rng(r.seed);
+  Random rng(r.seed);  // core/random.h: the same restarts on every standard library
   const int wanted = std::max(1, r.max_solutions);
   for (int attempt = 0; attempt < r.max_attempts && static_cast<int>(result.solutions.size()) < wanted; ++attempt) {
     ArmConfig q;
@@ -102,7 +99,7 @@ IkResult IkSolver::solve(const IkRequest& r) const {
       q = *r.preferred;
       into_limits(q);
     } else {
-      for (int k = 0; k < kArmDof; ++k) q[k] = c.lower[k] + (c.upper[k] - c.lower[k]) * unit(rng);
+      for (int k = 0; k < kArmDof; ++k) q[k] = rng.uniform(c.lower[k], c.upper[k]);
     }
     result.attempts = attempt + 1;
     if (!descend(q, r)) continue;

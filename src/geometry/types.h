@@ -17,6 +17,7 @@ const char* arm_name(Arm arm);            // "left" / "right"
 Arm parse_arm(std::string_view name);     // "left"/"l"/"right"/"r"; throws htamp::InputError otherwise
 constexpr Arm other_arm(Arm arm) { return arm == Arm::Left ? Arm::Right : Arm::Left; }
 constexpr int arm_index(Arm arm) { return static_cast<int>(arm); }
+constexpr Arm arm_of(int index) { return index == 0 ? Arm::Left : Arm::Right; }  // arm_index's inverse
 
 // A collision/visual primitive in its own frame (z is the axis of cylinders and capsules).
 struct Shape {

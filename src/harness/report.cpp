@@ -9,13 +9,13 @@
 #include <numeric>
 #include <sstream>
 
+#include "core/statistics.h"
 #include "harness/paper_results.h"
 
 namespace htamp::harness {
 
 namespace {
 
-double median_of(std::vector<double> v) { return quantile(std::move(v), 0.5); }
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -31,15 +31,6 @@ std::string speedup_cell(double paper_seconds, double our_seconds) {
 }
 
 }  // namespace
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(at));
-  const size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 std::pair<double, double> wilson_interval(int successes, int n) {
   if (n <= 0) return {0, 1};
@@ -100,12 +91,12 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
     for (double* m : {&g.mean_total, &g.mean_task, &g.mean_reasoning, &g.mean_motion, &g.mean_reachability,
                       &g.mean_spatial, &g.mean_manipulation})
       *m /= n;
-    g.median_total = median_of(totals);
+    g.median_total = median(totals);
     g.q1_total = quantile(totals, 0.25);
     g.q3_total = quantile(totals, 0.75);
     std::tie(g.wilson_low, g.wilson_high) = wilson_interval(g.successes, g.runs);
     g.max_total = *std::max_element(totals.begin(), totals.end());
-    g.median_plan_length = median_of(lengths);
+    g.median_plan_length = median(lengths);
   }
   return out;
 }

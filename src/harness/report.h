@@ -41,8 +41,6 @@ std::string group_key(const RunRecord& r);
 
 // The 95 % Wilson score interval [low, high] of `successes` out of `n` (z = 1.96); [0, 1] for n = 0.
 std::pair<double, double> wilson_interval(int successes, int n);
-// The q-quantile (0..1) by linear interpolation between order statistics; 0 for no values.
-double quantile(std::vector<double> values, double q);
 
 struct ReportOptions {
   bool times = true;            // false: every wall-clock figure reads "-" (reports of equal runs are equal)

@@ -3,22 +3,14 @@
 #include <algorithm>
 #include <memory>
 
+#include "core/seed.h"
+
 namespace htamp::motion {
 
 namespace ob = ompl::base;
 
-namespace {
-// SplitMix64 finalizer: decorrelates nearby seeds (0, 1, 2, ...) before they seed a Mersenne Twister.
-uint64_t mix(uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-}  // namespace
-
 SeededStateSampler::SeededStateSampler(const ob::StateSpace* space, uint64_t seed)
-    : ob::StateSampler(space), gen_(mix(seed)) {}
+    : ob::StateSampler(space), gen_(splitmix64(seed)) {}
 
 const ob::RealVectorBounds& SeededStateSampler::bounds() const {
   return space_->as<ob::RealVectorStateSpace>()->getBounds();
@@ -27,7 +19,7 @@ const ob::RealVectorBounds& SeededStateSampler::bounds() const {
 void SeededStateSampler::sampleUniform(ob::State* state) {
   const ob::RealVectorBounds& b = bounds();
   double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-  for (size_t i = 0; i < b.low.size(); ++i) v[i] = std::uniform_real_distribution<double>(b.low[i], b.high[i])(gen_);
+  for (size_t i = 0; i < b.low.size(); ++i) v[i] = gen_.uniform_canonical(b.low[i], b.high[i]);
 }
 
 void SeededStateSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
@@ -36,7 +28,7 @@ void SeededStateSampler::sampleUniformNear(ob::State* state, const ob::State* ne
   const double* c = near->as<ob::RealVectorStateSpace::StateType>()->values;
   for (size_t i = 0; i < b.low.size(); ++i) {
     const double lo = std::max(b.low[i], c[i] - distance), hi = std::min(b.high[i], c[i] + distance);
-    v[i] = lo < hi ? std::uniform_real_distribution<double>(lo, hi)(gen_) : lo;
+    v[i] = lo < hi ? gen_.uniform_canonical(lo, hi) : lo;
   }
 }
 
@@ -45,13 +37,13 @@ void SeededStateSampler::sampleGaussian(ob::State* state, const ob::State* mean,
   double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
   const double* m = mean->as<ob::RealVectorStateSpace::StateType>()->values;
   for (size_t i = 0; i < b.low.size(); ++i)
-    v[i] = std::clamp(std::normal_distribution<double>(m[i], std_dev)(gen_), b.low[i], b.high[i]);
+    v[i] = std::clamp(gen_.normal(m[i], std_dev), b.low[i], b.high[i]);
 }
 
 ob::StateSamplerAllocator seeded_sampler_allocator(uint64_t seed) {
   auto count = std::make_shared<uint64_t>(0);
   return [seed, count](const ob::StateSpace* space) -> ob::StateSamplerPtr {
-    return std::make_shared<SeededStateSampler>(space, mix(seed) ^ (*count)++);
+    return std::make_shared<SeededStateSampler>(space, splitmix64(seed) ^ (*count)++);
   };
 }
 

@@ -7,7 +7,8 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
+
+#include "core/random.h"
 
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -24,7 +25,7 @@ class SeededStateSampler : public ompl::base::StateSampler {
 
  private:
   const ompl::base::RealVectorBounds& bounds() const;
-  std::mt19937_64 gen_;
+  Random gen_;
 };
 
 // An allocator for StateSpace::setStateSamplerAllocator: the k-th sampler it makes is seeded with a mix of

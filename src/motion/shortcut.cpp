@@ -1,7 +1,8 @@
 #include "motion/shortcut.h"
 
 #include <algorithm>
-#include <random>
+
+#include "core/random.h"
 
 namespace htamp::motion {
 
@@ -33,7 +34,7 @@ ShortcutStats shortcut_path(std::vector<ArmConfig>& path, EdgeChecker& edges, co
     stats.accepted = 1;
     return stats;
   }
-  std::mt19937_64 rng(options.seed);
+  Random rng(options.seed);
   std::vector<double> cumulative;
   int failures_in_row = 0;
   for (int attempt = 0; attempt < options.attempts && path.size() > 2 && failures_in_row < options.give_up_after;
@@ -42,8 +43,7 @@ ShortcutStats shortcut_path(std::vector<ArmConfig>& path, EdgeChecker& edges, co
     ++failures_in_row;  // reset below when the attempt succeeds
     cumulative.assign(1, 0.0);
     for (size_t i = 0; i + 1 < path.size(); ++i) cumulative.push_back(cumulative.back() + (path[i + 1] - path[i]).norm());
-    std::uniform_real_distribution<double> pick(0.0, cumulative.back());
-    double u1 = pick(rng), u2 = pick(rng);
+    double u1 = rng.uniform_canonical(0.0, cumulative.back()), u2 = rng.uniform_canonical(0.0, cumulative.back());
     if (u1 > u2) std::swap(u1, u2);
     int s1 = 0, s2 = 0;
     ArmConfig a = point_at(path, cumulative, u1, s1);
@@ -78,4 +78,5 @@ ShortcutStats shortcut_path(std::vector<ArmConfig>& path, EdgeChecker& edges, co
   return stats;
 }
 
-}  // namespace htamp::motion
+}  // namespace htamp::motion#include "core/random.h"
+

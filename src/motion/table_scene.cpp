@@ -23,15 +23,14 @@ TableScene add_table_scene(collision::CollisionWorld& world, const TableScenePar
   scene.table = world.add_object("table", collision::ObjectKind::Obstacle,
                                  {geometry::PlacedShape{table_shape, Pose::Identity()}}, table_pose);
 
-  std::mt19937_64 rng(params.seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  Random rng(params.seed);
+  auto uniform = [&](double lo, double hi) { return rng.uniform_canonical(lo, hi); };
   struct Circle {
     double x, y, r;
   };
   std::vector<Circle> placed;
   for (int i = 0; i < params.objects; ++i) {
-    const bool is_box = unit(rng) < 0.5;
+    const bool is_box = rng.canonical() < 0.5;
     Shape shape;
     double radius;  // of the footprint's bounding circle
     const double height = uniform(0.06, 0.14);
@@ -79,26 +78,25 @@ std::vector<collision::ObjectId> objects_on_arm_side(const collision::CollisionW
 
 std::optional<geometry::ArmConfig> sample_pregrasp_config(collision::CollisionWorld& world, geometry::Arm arm,
                                                           const std::vector<collision::ObjectId>& objects,
-                                                          std::mt19937_64& rng, int tries) {
+                                                          Random& rng, int tries) {
   if (objects.empty()) return std::nullopt;
   const geometry::ArmConfig keep = world.robot_state().q(arm);
   const geometry::IkSolver ik(world.model(), arm);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::optional<geometry::ArmConfig> found;
   for (int t = 0; t < tries && !found; ++t) {
-    const collision::ObjectId id = objects[static_cast<size_t>(unit(rng) * objects.size()) % objects.size()];
+    const collision::ObjectId id = objects[static_cast<size_t>(rng.canonical() * objects.size()) % objects.size()];
     const Pose object = world.object_pose(id);
     // Top of the object: its centre is half its height above the table.
     const double top = 2 * object.translation().z() - yumi::kTableTopZ;
     geometry::IkRequest req;
     req.target = Pose::Identity();
     // Gripper z pointing down (a rotation by pi about x), then a random yaw about the world vertical.
-    req.target.linear() = Eigen::AngleAxisd(unit(rng) * 2 * M_PI - M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+    req.target.linear() = Eigen::AngleAxisd(rng.canonical() * 2 * M_PI - M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
                           Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    req.target.translation() << object.translation().x(), object.translation().y(), top + 0.03 + 0.04 * unit(rng);
+    req.target.translation() << object.translation().x(), object.translation().y(), top + 0.03 + 0.04 * rng.canonical();
     req.preferred = keep;
     req.max_attempts = 16;
-    req.seed = rng();
+    req.seed = rng.bits();
     req.accept = [&](const geometry::ArmConfig& q) {
       world.set_arm(arm, q);
       return !world.check_arm(arm).collision;

@@ -4,9 +4,9 @@
 
 #include <cstdint>
 #include <optional>
-#include <random>
 #include <vector>
 
+#include "core/random.h"
 #include "collision/collision_world.h"
 
 namespace htamp::motion {
@@ -42,6 +42,6 @@ std::vector<collision::ObjectId> objects_on_arm_side(const collision::CollisionW
 // world's arm where it was. Deterministic in rng.
 std::optional<geometry::ArmConfig> sample_pregrasp_config(collision::CollisionWorld& world, geometry::Arm arm,
                                                           const std::vector<collision::ObjectId>& objects,
-                                                          std::mt19937_64& rng, int tries = 20);
+                                                          Random& rng, int tries = 20);
 
 }  // namespace htamp::motion

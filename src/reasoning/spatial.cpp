@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scene/random.h"
+#include "core/random.h"
 
 namespace htamp::reasoning {
 namespace {
@@ -16,7 +16,7 @@ PlacementResult sample_placement(const scene::MovableObject& object, const scene
                                  const PlacementRequest& r) {
   PlacementResult out;
   double best = -1e9;
-  scene::SeededRandom rng(r.seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull);
+  Random rng(r.seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull);
   scene::Pose rect = scene::Pose::Identity();
   rect.translation() = Eigen::Vector3d(r.center.x(), r.center.y(), r.surface_z);
   for (int i = 0; i < r.samples; ++i) {

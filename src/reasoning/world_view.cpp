@@ -2,14 +2,13 @@
 
 #include <cmath>
 
+#include "core/seed.h"
+
 namespace htamp::reasoning {
 
 namespace {
 
-uint64_t mix(uint64_t h, int64_t v) {
-  h ^= static_cast<uint64_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  return h * 0xff51afd7ed558ccdull;
-}
+uint64_t mix(uint64_t h, int64_t v) { return hash_combine(h, static_cast<uint64_t>(v)); }
 
 int64_t q(double v, double step) { return static_cast<int64_t>(std::llround(v / step)); }
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "scene/random.h"
+#include "core/random.h"
 #include "scene/validate.h"
 
 namespace htamp::scene {
@@ -29,7 +29,7 @@ Pose upright(double x, double y, double z, double yaw) {
 double round_to(double v, double step) { return std::round(v / step) * step; }
 
 // A random object sized for the YuMi gripper: graspable widths 20-45 mm, heights in [h_min, h_max].
-MovableObject random_object(SeededRandom& rng, const std::string& name, double h_min, double h_max,
+MovableObject random_object(Random& rng, const std::string& name, double h_min, double h_max,
                             double w_min = 0.025, double w_max = 0.042) {
   MovableObject o;
   o.name = name;
@@ -102,7 +102,7 @@ namespace {
 struct PlacementJam {};
 
 ClutterScene generate_clutter_once(const ClutterParams& params, uint64_t stream) {
-  SeededRandom rng(((params.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(params.objects)) ^
+  Random rng(((params.seed * 0x9E3779B97F4A7C15ULL + static_cast<uint64_t>(params.objects)) ^
                     (stream * 0xD1B54A32D192ED03ULL)) +
                    params.variant * 0x94D049BB133111EBULL);
   ClutterScene scene;

@@ -14,7 +14,7 @@
 //  - some objects stand far left (only the left arm reaches them) and far right (only the right arm);
 //  - the other objects fill the workspace at random with small gaps, so a larger N leaves less free space
 //    to put removed objects and more objects in the arms' way: the problem gets harder as N grows.
-// Deterministic in the seed (scene/random.h).
+// Deterministic in the seed (core/random.h).
 #pragma once
 
 #include <array>

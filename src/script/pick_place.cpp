@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "core/error.h"
+#include "core/random.h"
 #include "geometry/ik.h"
 #include "geometry/yumi_constants.h"
 #include "scene/grasps.h"
@@ -19,11 +19,6 @@ using geometry::ArmConfig;
 using geometry::Pose;
 
 constexpr double kPi = 3.14159265358979323846;
-
-// Uniform in [lo, hi) from the top 53 bits: the same numbers on every standard library.
-double uniform(std::mt19937_64& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
 
 std::vector<double> row(const ArmConfig& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
 
@@ -97,7 +92,7 @@ plan::PlanStep labelled(plan::PlanStep s, const std::string& action, int index, 
 }  // namespace
 
 PickPlaceScene make_pick_place_scene(uint64_t seed) {
-  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 12345);
+  Random rng(seed * 0x9E3779B97F4A7C15ull + 12345);
   PickPlaceScene s;
   scene::Problem& p = s.problem;
   p.name = "pick_place_s" + std::to_string(seed);
@@ -110,7 +105,7 @@ PickPlaceScene make_pick_place_scene(uint64_t seed) {
   a.size = Eigen::Vector3d(0.035, 0.035, 0.07);
   a.mass = 0.1;
   a.color = {0.85f, 0.15f, 0.15f, 1.0f};
-  const double x = uniform(rng, 0.33, 0.45), y = uniform(rng, -0.27, -0.14), yaw = uniform(rng, -0.6, 0.6);
+  const double x = rng.uniform(0.33, 0.45), y = rng.uniform(-0.27, -0.14), yaw = rng.uniform(-0.6, 0.6);
   a.pose = Pose::Identity();
   a.pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   a.pose.translation() = Eigen::Vector3d(x, y, top + 0.5 * a.size.z());
@@ -123,7 +118,7 @@ PickPlaceScene make_pick_place_scene(uint64_t seed) {
   b.mass = 0.1;
   b.color = {0.2f, 0.35f, 0.85f, 1.0f};
   b.pose = Pose::Identity();
-  b.pose.translation() = Eigen::Vector3d(uniform(rng, 0.35, 0.5), uniform(rng, 0.22, 0.3), top + 0.04);
+  b.pose.translation() = Eigen::Vector3d(rng.uniform(0.35, 0.5), rng.uniform(0.22, 0.3), top + 0.04);
   p.movable.push_back(b);
 
   scene::Region goal;

@@ -16,9 +16,8 @@ namespace htamp::tamp {
 
 namespace {
 
+using geometry::arm_of;
 using geometry::Arm;
-
-Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
 
 uint64_t mix(uint64_t a, uint64_t b) {
   uint64_t h = (a ^ (b + 0x9E3779B97F4A7C15ull + (a << 6) + (a >> 2))) * 0xBF58476D1CE4E5B9ull;

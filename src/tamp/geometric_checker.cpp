@@ -11,9 +11,8 @@ namespace htamp::tamp {
 
 namespace {
 
+using geometry::arm_of;
 using geometry::Arm;
-
-Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
 
 // The grasp `r` carries its object with when it is already chosen: the one it is held with, or, the arm
 // standing at the object's pre-grasp, the pending one.

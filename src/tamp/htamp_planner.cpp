@@ -211,7 +211,7 @@ std::vector<std::array<bool, 2>> arm_reach(const scene::Problem& problem, const 
     const std::vector<scene::Grasp> grasps = scene::object_grasps(problem, m);
     std::array<bool, 2> r{false, false};
     for (int a = 0; a < 2; ++a)
-      r[a] = arm_reaches_pose(ik[a], a == 0 ? geometry::Arm::Left : geometry::Arm::Right, m.pose, grasps);
+      r[a] = arm_reaches_pose(ik[a], geometry::arm_of(a), m.pose, grasps);
     (void)params;
     out.push_back(r);
   }

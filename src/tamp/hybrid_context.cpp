@@ -51,7 +51,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
     const double y0 = -params_.y_inner * sign, y1 = params_.y_outer * sign;
     r.center = Eigen::Vector2d(0.5 * (params_.x_min + params_.x_max), 0.5 * (y0 + y1));
     r.size = Eigen::Vector2d(params_.x_max - params_.x_min, std::abs(y1 - y0));
-    r.yaw_pivot = reasoning::shoulder_xy(arm == 0 ? geometry::Arm::Left : geometry::Arm::Right);
+    r.yaw_pivot = reasoning::shoulder_xy(geometry::arm_of(arm));
     r.hand_from = r.yaw_pivot;
     r.most_clearance = params_.most_clearance;
     // Around each held-goal object and along the way to it from the robot (its approach corridor).

@@ -15,10 +15,9 @@ namespace htamp::tamp {
 
 namespace {
 
+using geometry::arm_of;
 using geometry::Arm;
 using reasoning::ArmConfig;
-
-Arm arm_of(int a) { return a == 0 ? Arm::Left : Arm::Right; }
 
 constexpr int kMoveGraspTries = 4;  // free grasps tried for a Move before it is refused
 constexpr int kSlotResamples = 3;   // new placements tried for a MoveHolding before it is refused

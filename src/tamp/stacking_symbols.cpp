@@ -212,7 +212,7 @@ std::map<std::pair<int, std::string>, std::array<bool, 2>> goal_region_reach(con
     const std::vector<scene::Grasp> grasps = scene::object_grasps(p, *m);
     std::array<bool, 2> reach{};
     for (int a = 0; a < 2; ++a)
-      reach[a] = arm_reaches_pose(ik[a], a == 0 ? geometry::Arm::Left : geometry::Arm::Right, at, grasps);
+      reach[a] = arm_reaches_pose(ik[a], geometry::arm_of(a), at, grasps);
     out[{static_cast<int>(m - p.movable.data()), r->name}] = reach;
   }
   return out;

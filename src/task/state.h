@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/seed.h"
 #include "task/task.h"
 
 namespace htamp::task {
@@ -34,10 +35,7 @@ class State {
 
   static size_t hash_words(const uint64_t* w, size_t n) {
     uint64_t h = 0x9e3779b97f4a7c15ull ^ n;
-    for (size_t i = 0; i < n; ++i) {
-      h ^= w[i] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-      h *= 0xff51afd7ed558ccdull;
-    }
+    for (size_t i = 0; i < n; ++i) h = hash_combine(h, w[i]);
     return static_cast<size_t>(h ^ (h >> 33));
   }
 

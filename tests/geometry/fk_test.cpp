@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
+#include "core/random.h"
 
 #include "geometry/kinematics.h"
 
@@ -16,9 +16,9 @@ const RobotModel& model() {
   return m;
 }
 
-ArmConfig random_config(const ArmChain& c, std::mt19937_64& rng) {
+ArmConfig random_config(const ArmChain& c, Random& rng) {
   ArmConfig q;
-  for (int k = 0; k < kArmDof; ++k) q[k] = std::uniform_real_distribution<double>(c.lower[k], c.upper[k])(rng);
+  for (int k = 0; k < kArmDof; ++k) q[k] = rng.uniform_canonical(c.lower[k], c.upper[k]);
   return q;
 }
 
@@ -103,7 +103,7 @@ Pose abb_dh_tool0(const ArmConfig& q) {
 }
 
 TEST(Fk, FlangeMatchesAbbDhOverRandomConfigurations) {
-  std::mt19937_64 rng(7);
+  Random rng(7);
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const ArmKinematics kin(model(), arm);
     // The DH base sits on axis 1, 0.206 m before joint 1's frame, turned by pi about it (facts §3).
@@ -120,13 +120,13 @@ TEST(Fk, FlangeMatchesAbbDhOverRandomConfigurations) {
 }
 
 TEST(Fk, ArmHelpersAgreeWithWholeRobotLinkPoses) {
-  std::mt19937_64 rng(11);
+  Random rng(11);
   std::vector<Pose> all, arm_links;
   for (int i = 0; i < 50; ++i) {
     RobotState s;
     for (Arm arm : {Arm::Left, Arm::Right}) {
       s.q(arm) = random_config(model().arm(arm), rng);
-      s.gripper[arm_index(arm)] = std::uniform_real_distribution<double>(0, 0.025)(rng);
+      s.gripper[arm_index(arm)] = rng.uniform_canonical(0, 0.025);
     }
     link_poses(model(), s, all);
     ASSERT_EQ(all.size(), model().links().size());
@@ -173,7 +173,7 @@ Eigen::Vector3d rotation_delta(const Eigen::Matrix3d& from, const Eigen::Matrix3
 }
 
 TEST(Jacobian, MatchesFiniteDifferences) {
-  std::mt19937_64 rng(3);
+  Random rng(3);
   const double eps = 1e-6;
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const ArmKinematics kin(model(), arm);

@@ -2,7 +2,7 @@
 // unreachable targets, limits, determinism. No timing assertions (bench ik measures time).
 #include <gtest/gtest.h>
 
-#include <random>
+#include "core/random.h"
 
 #include "geometry/ik.h"
 #include "geometry/model_paths.h"
@@ -15,14 +15,14 @@ const RobotModel& model() {
   return m;
 }
 
-ArmConfig random_config(const ArmChain& c, std::mt19937_64& rng) {
+ArmConfig random_config(const ArmChain& c, Random& rng) {
   ArmConfig q;
-  for (int k = 0; k < kArmDof; ++k) q[k] = std::uniform_real_distribution<double>(c.lower[k], c.upper[k])(rng);
+  for (int k = 0; k < kArmDof; ++k) q[k] = rng.uniform_canonical(c.lower[k], c.upper[k]);
   return q;
 }
 
 // A request for the TCP pose of a random in-limit configuration (so the pose is reachable).
-IkRequest reachable_request(const IkSolver& s, std::mt19937_64& rng) {
+IkRequest reachable_request(const IkSolver& s, Random& rng) {
   IkRequest r;
   r.target = s.kinematics().tcp(random_config(s.kinematics().chain(), rng));
   return r;
@@ -36,7 +36,7 @@ void expect_valid(const IkSolver& s, const IkRequest& r, const ArmConfig& q) {
 }
 
 TEST(Ik, RoundTripsOnReachablePoses) {
-  std::mt19937_64 rng(21);
+  Random rng(21);
   int solved = 0, total = 0;
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const IkSolver s(model(), arm);
@@ -55,7 +55,7 @@ TEST(Ik, RoundTripsOnReachablePoses) {
 }
 
 TEST(Ik, PreferredSeedComesFirst) {
-  std::mt19937_64 rng(4);
+  Random rng(4);
   const IkSolver s(model(), Arm::Left);
   for (int i = 0; i < 50; ++i) {
     const ArmConfig q = random_config(s.kinematics().chain(), rng);
@@ -83,7 +83,7 @@ TEST(Ik, PreferredSeedComesFirst) {
 }
 
 TEST(Ik, SeveralDistinctSolutions) {
-  std::mt19937_64 rng(8);
+  Random rng(8);
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const IkSolver s(model(), arm);
     for (int i = 0; i < 10; ++i) {
@@ -106,7 +106,7 @@ TEST(Ik, SeveralDistinctSolutions) {
 }
 
 TEST(Ik, AcceptFilterIsHonoured) {
-  std::mt19937_64 rng(9);
+  Random rng(9);
   const IkSolver s(model(), Arm::Right);
   IkRequest r = reachable_request(s, rng);
   r.max_solutions = 3;
@@ -144,7 +144,7 @@ TEST(Ik, UnreachablePoseHasNoSolution) {
 }
 
 TEST(Ik, SolutionsRespectLimitsNearTheBoundary) {
-  std::mt19937_64 rng(12);
+  Random rng(12);
   const IkSolver s(model(), Arm::Left);
   const ArmChain& c = s.kinematics().chain();
   int solved = 0;
@@ -165,7 +165,7 @@ TEST(Ik, SolutionsRespectLimitsNearTheBoundary) {
 }
 
 TEST(Ik, DeterministicForASeed) {
-  std::mt19937_64 rng(13);
+  Random rng(13);
   const IkSolver s(model(), Arm::Right);
   IkRequest r = reachable_request(s, rng);
   r.max_solutions = 3;

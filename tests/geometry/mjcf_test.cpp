@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
-#include <random>
+#include "core/random.h"
 
 #include "geometry/kinematics.h"
 #include "geometry/model_paths.h"
@@ -40,7 +40,7 @@ double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 TEST(Mjcf, KinematicsAgreeWithUrdfOverRandomConfigurations) {
   const auto m = load_mjcf(default_mjcf_path());
   std::unique_ptr<mjData, DataDeleter> d(mj_makeData(m.get()));
-  std::mt19937_64 rng(5);
+  Random rng(5);
   std::vector<Pose> poses;
   double max_pos = 0, max_rot = 0;
   int compared = 0;
@@ -48,8 +48,8 @@ TEST(Mjcf, KinematicsAgreeWithUrdfOverRandomConfigurations) {
     RobotState s;
     for (Arm arm : {Arm::Left, Arm::Right}) {
       const ArmChain& c = urdf().arm(arm);
-      for (int k = 0; k < kArmDof; ++k) s.q(arm)[k] = std::uniform_real_distribution<double>(c.lower[k], c.upper[k])(rng);
-      s.gripper[arm_index(arm)] = std::uniform_real_distribution<double>(0, yumi::kFingerStroke)(rng);
+      for (int k = 0; k < kArmDof; ++k) s.q(arm)[k] = rng.uniform_canonical(c.lower[k], c.upper[k]);
+      s.gripper[arm_index(arm)] = rng.uniform_canonical(0, yumi::kFingerStroke);
     }
     link_poses(urdf(), s, poses);
     // Same joint values into MuJoCo, by joint name (mimic fingers get the value the URDF model gives them).

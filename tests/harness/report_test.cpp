@@ -97,9 +97,6 @@ TEST(Report, WilsonIntervalsAndQuartiles) {
   std::tie(lo, hi) = wilson_interval(10, 10);
   EXPECT_NEAR(lo, 0.7225, 1e-3);
   EXPECT_DOUBLE_EQ(hi, 1);
-  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.25), 1.75);
-  EXPECT_DOUBLE_EQ(quantile({4, 1, 3, 2}, 0.5), 2.5);
-  EXPECT_DOUBLE_EQ(quantile({}, 0.5), 0);
 }
 
 TEST(Report, WithoutTimesEqualOutcomesGiveEqualReports) {

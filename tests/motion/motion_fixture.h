@@ -2,7 +2,7 @@
 #pragma once
 
 #include <memory>
-#include <random>
+#include "core/random.h"
 
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ class MotionTest : public ::testing::Test {
     sp.objects = objects;
     sp.seed = seed;
     const TableScene scene = add_table_scene(w, sp);
-    std::mt19937_64 rng(seed);
+    Random rng(seed);
     const std::vector<collision::ObjectId> reachable = objects_on_arm_side(w, arm, scene.objects);
     const geometry::ArmKinematics kin(w.model(), arm);
     auto a = sample_pregrasp_config(w, arm, reachable, rng);
