@@ -72,11 +72,13 @@ struct RecordingFlags {
 // Physics settings shared by the commands that run plans.
 struct PhysicsFlags {
   bool weld = false;
+  bool trace = false;
   double settle = 1.0;
   double timestep = sim::SceneBuildOptions{}.timestep;
 
   void add_to(CLI::App* cmd) {
     cmd->add_flag("--weld", weld, "attach grasped objects with welds instead of friction (diagnosis)");
+    cmd->add_flag("--trace", trace, "print each step's object poses and contacts (and monitor corrections) on stderr");
     cmd->add_option("--settle", settle, "seconds simulated after the last step (default 1)")->check(seconds());
     cmd->add_option("--timestep", timestep, "physics timestep in seconds (default 0.004)")->check(CLI::PositiveNumber);
   }
@@ -87,7 +89,7 @@ struct PhysicsFlags {
     o.execution.weld_grasps = weld;
     o.execution.settle_time = settle;
     o.scene.timestep = timestep;
-    o.trace = stderr_if_set("HTAMP_SIM_TRACE");
+    o.trace = trace ? stderr : nullptr;
     return o;
   }
 };

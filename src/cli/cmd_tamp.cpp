@@ -31,11 +31,11 @@ namespace {
 
 // Runs the plan in MuJoCo, prints the verdict; true when it succeeds.
 bool execute_and_judge(const scene::Problem& problem, const plan::HybridPlan& plan, const std::string& label,
-                       const sim::VerdictThresholds& thresholds, bool weld, bool monitor) {
+                       const sim::VerdictThresholds& thresholds, bool weld, bool monitor, bool trace) {
   sim::RunOptions ro;
   ro.execution.weld_grasps = weld;
   ro.thresholds = thresholds;
-  ro.trace = stderr_if_set("HTAMP_SIM_TRACE");
+  ro.trace = trace ? stderr : nullptr;
   std::optional<sim::MonitorWithModel> watch;  // the robot model is read only when monitoring
   if (monitor) {
     sim::MonitorOptions mo;
@@ -138,6 +138,8 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     bool execute = false;
     bool weld = false;
     bool monitor = false;
+    bool trace = false;  // the execution's step trace on stderr
+    bool log = false;    // the planner's narration (learned facts, validations, samples) on stderr
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem (HTAMP or a baseline), optionally run it in MuJoCo");
@@ -157,13 +159,15 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->add_flag("--weld", args->weld, "with --execute: attach grasped objects by welds (diagnosis)");
   cmd->add_flag("--monitor", args->monitor,
                 "with --execute: re-plan each pick and place from the object's pose read from the simulation");
+  cmd->add_flag("--trace", args->trace, "with --execute: print each step's object poses and contacts on stderr");
+  cmd->add_flag("--log", args->log, "print what the planner learns, validates and samples on stderr");
   cmd->add_option("--clearance", args->settings.clearance, "m the hand keeps from movable objects on straight motions (default 0.004)")
       ->check(CLI::Range(0.0, 0.02));
   cmd->callback([args, &ctx] {
     motion::quiet_ompl_logging();
     const scene::Problem problem = scene::load_problem_file(args->problem);
     baselines::PlannerSettings settings = args->settings;
-    settings.log = stderr_if_set("HTAMP_DEBUG");
+    settings.log = args->log ? stderr : nullptr;
     const auto planner = baselines::make_planner(args->planner, settings);
     const baselines::PlannerOutcome r = planner->solve(problem);
     std::printf("planner: %s\n", planner->name());
@@ -188,7 +192,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     ctx.exit_code = kOk;
     if (args->execute &&
         !execute_and_judge(problem, r.hybrid, std::string(planner->name()) + " plan", r.thresholds, args->weld,
-                            args->monitor))
+                            args->monitor, args->trace))
       ctx.exit_code = kNegative;
   });
 }

@@ -53,10 +53,6 @@ inline const CLI::Validator& seconds() {
   return v;
 }
 
-// Diagnostic streams are switched on by environment variables, read here at the program's edge only:
-// stderr when `variable` is set (HTAMP_DEBUG, HTAMP_SIM_TRACE), else null (silent).
-inline std::FILE* stderr_if_set(const char* variable) { return std::getenv(variable) ? stderr : nullptr; }
-
 // The shared parent of every layer's "htamp bench <what>": whichever layer registers first creates it.
 inline CLI::App* bench_command(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))

@@ -1,8 +1,10 @@
 // htamp — the command-line entry point. Subcommands are registered by one function per layer.
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/command.h"
 #include "cli/exit_status.h"
+#include "geometry/model_paths.h"
 
 namespace htamp::cli {
 // One line per layer that has commands (definitions in cmd_<layer>.cpp).
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   CLI::App app{"htamp: combined heuristic task and motion planning for the bimanual ABB YuMi"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "htamp 0.1");
+  // The environment is read here, at the program's edge, and nowhere below.
+  if (const char* dir = std::getenv("HTAMP_MODEL_DIR"); dir != nullptr && *dir != '\0') htamp::geometry::set_model_dir(dir);
   CommandContext ctx;
   for (int k = 0; k < argc; ++k) {
     std::string word = "'";

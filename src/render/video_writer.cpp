@@ -1,7 +1,5 @@
 #include "render/video_writer.h"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
@@ -18,13 +16,8 @@ std::string shell_quote(const std::string& s) {
 }  // namespace
 
 bool ffmpeg_available() {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':'))
-    if (!dir.empty() && access((dir + "/ffmpeg").c_str(), X_OK) == 0) return true;
-  return false;
+  // The shell looks ffmpeg up on its search path, as it will when popen starts it.
+  return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
 }
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)

@@ -18,7 +18,7 @@ struct RunOptions {
   VerdictThresholds thresholds;
   // Where to trace the run: when each object first moves (> 5 mm) or tilts (> 5 deg) in a step, what it
   // touches then, each step's displacements and joint tracking error (the CLI hands in stderr under
-  // HTAMP_SIM_TRACE); null: no trace.
+  // --trace); null: no trace.
   std::FILE* trace = nullptr;
 };
 

@@ -80,7 +80,7 @@ struct HtampContext {
   std::map<std::array<int, 3>, int> transfer_grasp;
   LemmaStore* lemmas = nullptr;  // isCrit facts kept across states and trials (none if null)
   // Where the trial narrates what it learns, validates and samples (the CLI hands in stderr under
-  // HTAMP_DEBUG); null: silent.
+  // --log); null: silent.
   std::FILE* log = nullptr;
 
   // The world of a state: its realized one if on the committed path, else from the slots (arms at home).

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "geometry/model_paths.h"
 #include "geometry/robot_model.h"
 
 namespace htamp::geometry {
@@ -91,13 +92,11 @@ TEST(RobotModel, MissingArmJointIsAnInputError) {
                      {"tiny.urdf", "missing arm joint"});
 }
 
-TEST(RobotModel, ModelDirEnvironmentOverride) {
-  const char* old = std::getenv("HTAMP_MODEL_DIR");
-  const std::string saved = old ? old : "";
-  setenv("HTAMP_MODEL_DIR", "/some/where", 1);
+TEST(RobotModel, ModelDirCanBePointedElsewhere) {
+  set_model_dir("/some/where");
   EXPECT_EQ(RobotModel::default_urdf_path(), "/some/where/yumi.urdf");
-  if (old) setenv("HTAMP_MODEL_DIR", saved.c_str(), 1); else unsetenv("HTAMP_MODEL_DIR");
-  EXPECT_EQ(RobotModel::default_urdf_path(), old ? saved + "/yumi.urdf" : std::string(HTAMP_SOURCE_DIR "/mjcf/yumi.urdf"));
+  set_model_dir("");
+  EXPECT_EQ(RobotModel::default_urdf_path(), std::string(HTAMP_SOURCE_DIR "/mjcf/yumi.urdf"));
 }
 
 }  // namespace

@@ -28,6 +28,20 @@ TEST(SolveCli, SolvesAndWritesThePlan) {
   EXPECT_FALSE(p.steps.empty());
 }
 
+// The planner's narration and the execution's trace are switched by flags, not the environment.
+TEST(SolveCli, LogAndTraceFlagsPrintOnStderr) {
+  const std::string problem = temp("pp_log.yaml");
+  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
+  const htamp::testing::CommandOutcome quiet = run_htamp("solve " + problem + " --seed 1 --execute");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("trial 1: search"), std::string::npos) << quiet.output;
+  EXPECT_EQ(quiet.output.find("trace step"), std::string::npos) << quiet.output;
+  const htamp::testing::CommandOutcome loud = run_htamp("solve " + problem + " --seed 1 --execute --log --trace");
+  EXPECT_EQ(loud.exit_code, 0) << loud.output;
+  EXPECT_NE(loud.output.find("trial 1: search"), std::string::npos) << loud.output;
+  EXPECT_NE(loud.output.find("trace step"), std::string::npos) << loud.output;
+}
+
 TEST(SolveCli, BadInputIsExitTwo) {
   const htamp::testing::CommandOutcome missing = run_htamp("solve " + temp("does-not-exist.yaml"));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
