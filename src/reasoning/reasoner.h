@@ -31,6 +31,19 @@ struct ReasonerStats {
   long pick_queries = 0, place_queries = 0, placements = 0, pick_skeletons = 0, place_skeletons = 0;
   double seconds = 0;  // all reasoning: the sum of the three below (clock, s)
   double reachability_seconds = 0, spatial_seconds = 0, manipulation_seconds = 0;  // picks / placements / places
+
+  ReasonerStats& operator+=(const ReasonerStats& o) {
+    pick_queries += o.pick_queries;
+    place_queries += o.place_queries;
+    placements += o.placements;
+    pick_skeletons += o.pick_skeletons;
+    place_skeletons += o.place_skeletons;
+    seconds += o.seconds;
+    reachability_seconds += o.reachability_seconds;
+    spatial_seconds += o.spatial_seconds;
+    manipulation_seconds += o.manipulation_seconds;
+    return *this;
+  }
 };
 
 // Collision-world options with movable objects shrunk by `object_shrink` (MotionParams::object_shrink).

@@ -74,10 +74,7 @@ class TrialReasoners {
     lemma_count_ += lemmas_->size();
     cache_hits_ += current_->cache().hits;
     cache_misses_ += current_->cache().misses;
-    spent_.seconds += current_->stats().seconds;
-    spent_.reachability_seconds += current_->stats().reachability_seconds;
-    spent_.spatial_seconds += current_->stats().spatial_seconds;
-    spent_.manipulation_seconds += current_->stats().manipulation_seconds;
+    spent_ += current_->stats();
     current_.reset();
     lemmas_.reset();
   }

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "plan/plan_json.h"
 
-namespace htamp::sim {
+namespace htamp::plan {
 namespace {
 
 plan::HybridPlan sample_plan() {
@@ -126,4 +126,4 @@ TEST(PlanJson, AMegabyteTokenIsQuotedByABoundedPrefix) {
 }
 
 }  // namespace
-}  // namespace htamp::sim
+}  // namespace htamp::plan
