@@ -5,7 +5,6 @@
 #include <map>
 #include <set>
 
-#include "tamp/stacking_slots.h"
 
 namespace htamp::tamp {
 
@@ -158,7 +157,7 @@ bool GeometricChecker::check_move(Pass& p, const ActionRef& r) {
   WorldView w = p.world;
   w.poses[r.object] = *at;
   w.present[r.object] = true;
-  clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
+  ctx_.slots.rules().clear_zone(r.object, r.to_slot, w);
   const reasoning::ReachAnswer ans = ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
   if (ans.ok) return false;
   if (ans.blockers.empty()) return reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach);
@@ -188,13 +187,13 @@ bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
   WorldView w = p.world;
   w.poses[r.object] = from;
   w.present[r.object] = !held.has_value();
-  clear_zone(ctx_.problem, g.symbolic(), r.object, r.to_slot, w);
-  clear_zone(ctx_.problem, g.symbolic(), r.object, r.from_slot, w);
-  clear_stacked_on(g.symbolic(), ctx_.slots, r.object, r.to_slot, w);
-  if (!held) clear_known_blockers(g, p.s, r.object, r.from_slot, r.arm, w);
-  clear_known_blockers(g, p.s, r.object, r.to_slot, r.arm, w);
+  ctx_.slots.rules().clear_zone(r.object, r.to_slot, w);
+  ctx_.slots.rules().clear_zone(r.object, r.from_slot, w);
+  ctx_.slots.rules().clear_stacked_on(r.object, r.to_slot, w);
+  if (!held) ctx_.slots.rules().clear_known_blockers(p.s, r.object, r.from_slot, r.arm, w);
+  ctx_.slots.rules().clear_known_blockers(p.s, r.object, r.to_slot, r.arm, w);
   std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
-  if (!to && waits_for_bottom(g.symbolic(), ctx_.slots, r.object, r.to_slot)) return false;
+  if (!to && ctx_.slots.rules().waits_for_bottom(r.object, r.to_slot)) return false;
   int grasp = -1;
   if (!to) {
     bool placed = false;
@@ -214,14 +213,14 @@ bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
         return true;
       }
       // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
-      if (resampled_on_failure(g.symbolic(), r.object, r.to_slot)) return false;
+      if (ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot)) return false;
       return placed ? reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach)
                     : reject(p, {g.infeas(r.object, r.to_slot)}, Learned::Infeas);
     }
     to = ctx_.slots.pose(r.object, r.to_slot);
   } else {
     reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
-    if (!t.ok && (held || resampled_on_failure(g.symbolic(), r.object, r.to_slot)) && p.d.slot[r.object] != r.to_slot) {
+    if (!t.ok && (held || ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot)) && p.d.slot[r.object] != r.to_slot) {
       // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
       t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);
       t.ok = t.grasp >= 0;
@@ -233,7 +232,7 @@ bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
         if (b != ctx_.problem.movable[r.object].name)
           facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
       if (reject(p, facts, Learned::IsCrit)) return true;
-      return !resampled_on_failure(g.symbolic(), r.object, r.to_slot) &&
+      return !ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot) &&
              reject(p, {g.infeas(r.object, r.to_slot)}, Learned::Infeas);
     }
     grasp = t.grasp;

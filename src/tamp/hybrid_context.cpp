@@ -4,35 +4,17 @@
 #include <cmath>
 
 #include "scene/overlap.h"
-#include "tamp/stacking_slots.h"
 
 namespace htamp::tamp {
 
 SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params,
                      uint64_t salt)
-    : geometry_(geometry), problem_(problem), params_(params), salt_(salt) {
-  for (int o = 0; o < geometry.num_objects(); ++o) {
-    poses_.emplace_back(geometry.symbolic().objects[o].slots.size());
-    poses_[o][0] = problem.movable[o].pose;
-  }
+    : geometry_(geometry), problem_(problem), params_(params), poses_(geometry.symbolic(), problem),
+      rules_(problem, geometry, poses_), salt_(salt) {
   for (const scene::Literal& l : problem.goal)
     if (l.predicate == scene::Literal::Predicate::Holding)
       if (const scene::MovableObject* m = problem.find_movable(l.args.at(1)))
         keep_out_.push_back(m->pose.translation().head<2>());
-}
-
-std::optional<Pose> SlotTable::pose(int object, int slot) const {
-  const Slot& s = geometry_.symbolic().objects[object].slots[slot];
-  if (s.kind != Slot::Kind::OnTop || !poses_[object][slot]) return poses_[object][slot];
-  const std::optional<Pose> base = pose(s.support, s.support_slot);
-  if (!base) return std::nullopt;
-  return *base * *poses_[object][slot];
-}
-
-void SlotTable::assign(int object, int slot, const Pose& pose) {
-  const Slot& s = geometry_.symbolic().objects[object].slots[slot];
-  const std::optional<Pose> base = s.kind == Slot::Kind::OnTop ? this->pose(s.support, s.support_slot) : std::nullopt;
-  poses_[object][slot] = base ? base->inverse() * pose : pose;
 }
 
 reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed,
@@ -40,7 +22,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
   reasoning::PlacementRequest r;
   const Slot& s = geometry_.symbolic().objects[object].slots[slot];
   r.surface_z = problem_.table.top_z;
-  if (stacking_region(problem_, geometry_.symbolic(), *this, object, slot, arm, r)) {
+  if (rules_.region(object, slot, arm, r)) {
   } else if (s.kind == Slot::Kind::Goal) {
     const scene::Region* region = problem_.find_region(s.region);
     r.center = region->pose.translation().head<2>();
@@ -64,15 +46,16 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
   r.seed = seed ^ (salt_ * 0xD6E8FEB86659FD93ull);
   for (int o = 0; o < geometry_.num_objects(); ++o) {
     if (o == object) continue;
-    for (size_t k = 0; k < poses_[o].size(); ++k) {
-      if (!poses_[o][k] || ignores_occupant(geometry_.symbolic(), object, slot, o, static_cast<int>(k))) continue;
+    for (size_t k = 0; k < poses_.slots_of(o); ++k) {
+      const std::optional<Pose>& at = poses_.stored(o, static_cast<int>(k));  // absolute: OnTop slots are ignored
+      if (!at || rules_.ignores_occupant(object, slot, o, static_cast<int>(k))) continue;
       const bool vacated = world && k == 0 && s.kind == Slot::Kind::Away &&
-                           (!world->present[o] || !world->poses[o].isApprox(*poses_[o][k], 1e-6));
+                           (!world->present[o] || !world->poses[o].isApprox(*at, 1e-6));
       if (vacated) continue;
-      r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *poses_[o][k])});
+      r.occupied.push_back({problem_.movable[o].name, scene::solid_at(problem_.movable[o], *at)});
     }
   }
-  constrain_by_regions(problem_, geometry_.symbolic(), *this, object, slot, arm, r);
+  rules_.constrain_by_regions(object, slot, arm, r);
   return r;
 }
 

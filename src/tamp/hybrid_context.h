@@ -12,6 +12,8 @@
 
 #include "reasoning/reasoner.h"
 #include "tamp/lemma_store.h"
+#include "tamp/slot_poses.h"
+#include "tamp/stacking_rules.h"
 #include "tamp/task_geometry.h"
 
 namespace htamp::tamp {
@@ -42,14 +44,18 @@ struct SlotParams {
   bool alternate_yaw = true;          // every other away-slot try keeps the object's yaw
 };
 
+// The slots' poses, how new ones are sampled, and the stacking / hand-over rules that read them.
 class SlotTable {
  public:
   // `salt` varies the samples between trials (mixed into every placement request's seed).
   SlotTable(const TaskGeometry& geometry, const scene::Problem& problem, const SlotParams& params, uint64_t salt = 0);
+  SlotTable(const SlotTable&) = delete;  // the rules refer to this table's poses
+  SlotTable& operator=(const SlotTable&) = delete;
   // An OnTop slot's pose follows its bottom object's slot pose (nullopt while that has none).
-  std::optional<Pose> pose(int object, int slot) const;
-  void assign(int object, int slot, const Pose& pose);
-  void forget(int object, int slot) { poses_[object][slot].reset(); }
+  std::optional<Pose> pose(int object, int slot) const { return poses_.pose(object, slot); }
+  void assign(int object, int slot, const Pose& pose) { poses_.assign(object, slot, pose); }
+  void forget(int object, int slot) { poses_.forget(object, slot); }
+  const StackingRules& rules() const { return rules_; }
   // How often the slot has been sampled (each sampling round draws other samples).
   int next_round(int object, int slot) { return rounds_[{object, slot}]++; }
   // The spatial-reasoning request for a slot placed by `arm`: its region, and every other object's
@@ -64,7 +70,8 @@ class SlotTable {
   const TaskGeometry& geometry_;
   const scene::Problem& problem_;
   SlotParams params_;
-  std::vector<std::vector<std::optional<Pose>>> poses_;
+  SlotPoses poses_;
+  StackingRules rules_;  // after poses_, which it reads
   std::vector<Eigen::Vector2d> keep_out_;
   std::map<std::pair<int, int>, int> rounds_;
   uint64_t salt_ = 0;

@@ -9,7 +9,6 @@
 #include "plan/problem_hash.h"
 #include "task/successor.h"
 #include "tamp/geometric_checker.h"
-#include "tamp/stacking_slots.h"
 
 namespace htamp::tamp {
 
@@ -257,7 +256,7 @@ bool LazyMotionValidator::realize_move(const Realized& r, const ActionRef& a, co
   // The motion was planned with the fingers as at home: they open for the approach at the pre-grasp.
   out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, ""));
   out.steps.push_back(gripper(a.arm, plan::GripperCommand::Open,
-                              pick_opening(g.symbolic(), a.object, a.to_slot, reasoning::approach_opening(gr, rs.params())),
+                              ctx_.slots.rules().pick_opening(a.object, a.to_slot, reasoning::approach_opening(gr, rs.params())),
                               0.4, label, ""));
   out.next.world.arm[a.arm] = pm.pregrasp;
   out.next.pending_grasp[a.arm] = grasp;
@@ -306,9 +305,9 @@ bool LazyMotionValidator::realize_move_holding(const Realized& r, const ActionRe
   reasoning::Reasoner& rs = ctx_.reasoner;
   const Arm arm = arm_of(a.arm);
   const int grasp = r.held_grasp[a.arm];
-  if (grasp < 0 || !bottom_in_place(g.symbolic(), ctx_.slots, r.world, a.object, a.to_slot)) return false;
+  if (grasp < 0 || !ctx_.slots.rules().bottom_in_place(r.world, a.object, a.to_slot)) return false;
   // Into a zone another object still stands in: that one is in the way (and nothing else is learned).
-  for (int o : zone_occupants(ctx_.problem, g.symbolic(), r.world, a.object, a.to_slot))
+  for (int o : ctx_.slots.rules().zone_occupants(r.world, a.object, a.to_slot))
     out.facts.push_back(g.iscrit(o, a.object, a.to_slot, a.arm));
   if (!out.facts.empty()) return false;
   // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled.

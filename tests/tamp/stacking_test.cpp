@@ -1,4 +1,4 @@
-// Stacking in HTAMP (tamp/stacking_symbols.h, tamp/stacking_slots.h): the symbols the tray/shelf scene gets
+// Stacking in HTAMP (tamp/stacking_symbols.h, tamp/stacking_rules.h): the symbols the tray/shelf scene gets
 // (OnTop slot of B on A at A's tray slot, hand-over slots in the shared area, one zone), the symbols a
 // clutter scene does not get, the stacking rules, and the two-box scene (B onto A) solved and judged by the
 // MuJoCo physics.
