@@ -1,74 +1,12 @@
 #include "tamp/geometric_checker.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <map>
-#include <set>
-
 
 namespace htamp::tamp {
 
-namespace {
-
-using geometry::arm_of;
 using geometry::Arm;
 
-// The grasp `r` carries its object with when it is already chosen: the one it is held with, or, the arm
-// standing at the object's pre-grasp, the pending one.
-std::optional<int> carried_grasp(const Realized* real, const DecodedState& d, const ActionRef& r) {
-  if (!real) return std::nullopt;
-  if (real->held[r.arm] == r.object) return real->held_grasp[r.arm];
-  if (real->held[r.arm] < 0 && real->pending_grasp[r.arm] >= 0 && !d.at[r.arm].home && d.at[r.arm].object == r.object)
-    return real->pending_grasp[r.arm];
-  return std::nullopt;
-}
-
-}  // namespace
-
-int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
-                std::optional<int> held_grasp, bool* placed, std::set<std::string>* blockers) {
-  if (placed) *placed = false;
-  const SlotParams& sp = ctx.slots.params();
-  const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
-  for (int attempt = 0; attempt < sp.attempts; ++attempt) {
-    const uint64_t seed = (static_cast<uint64_t>(object) << 40) ^ (static_cast<uint64_t>(slot) << 32) ^
-                          (round << 16) ^ (static_cast<uint64_t>(arm) << 8) ^ static_cast<uint64_t>(attempt);
-    reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed, &world);
-    // The grasp is given (the object is in the hand): the first tries stay near where it was picked, where
-    // the same hand orientation is known to be reachable.
-    if (held_grasp && attempt < sp.near_pick_attempts && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away) {
-      const Eigen::Vector2d lo = (req.center - 0.5 * req.size).cwiseMax(from.translation().head<2>() - Eigen::Vector2d(0.12, 0.12));
-      const Eigen::Vector2d hi = (req.center + 0.5 * req.size).cwiseMin(from.translation().head<2>() + Eigen::Vector2d(0.12, 0.12));
-      if ((hi - lo).minCoeff() > 0.02) {
-        req.center = 0.5 * (lo + hi);
-        req.size = hi - lo;
-      }
-    }
-    // Every other try keeps the object's yaw (the hand keeps its direction in the world) instead of
-    // turning it with its bearing from the shoulder: some grasps reach one, some the other.
-    if (sp.alternate_yaw && attempt % 2 == 1 && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away)
-      req.yaw_pivot.reset();
-    const reasoning::PlacementResult p = ctx.reasoner.placement(object, from, req);
-    if (!p.ok) continue;
-    if (placed) *placed = true;
-    const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
-    if (ctx.log)
-      std::fprintf(ctx.log, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu\n",
-                   ctx.problem.movable[object].name.c_str(), slot, attempt, p.pose.translation().x(),
-                   p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size());
-    if (t.ok) {
-      ctx.slots.assign(object, slot, p.pose);
-      return t.grasp;
-    }
-    if (blockers) blockers->insert(t.blockers.begin(), t.blockers.end());
-  }
-  return -1;
-}
-
-GeometricChecker::GeometricChecker(HtampContext& context) : ctx_(context) {
-  for (const scene::Literal& l : context.problem.goal)
-    if (l.predicate == scene::Literal::Predicate::Holding) goal_objects_.insert(context.reasoner.object_index(l.args.at(1)));
-}
+GeometricChecker::GeometricChecker(HtampContext& context) : ctx_(context), alg1_(context) {}
 
 task::RelaxedPlanCheck GeometricChecker::check(const task::State& s, const task::Evaluation& relaxed) {
   ++stats_.checks;
@@ -95,15 +33,19 @@ task::RelaxedPlanCheck GeometricChecker::check(const task::State& s, const task:
 }
 
 // The relaxed plan's actions see the state's geometry, except for the objects earlier actions carried.
-struct GeometricChecker::Pass {
-  const task::State& s;
-  const DecodedState& d;
-  WorldView world;             // the state's, with every carried object at the slot it was carried to
-  const Realized* real;        // ctx_.realized_of(s): the grasps of the held objects, or null
-  bool may_resample;           // misplaced carried objects may have their slots sampled again
-  bool& resampled;             // set when they were: the caller checks again
+struct GeometricChecker::Pass : RelaxedWalk {
+  GeometricChecker& checker;
+  bool& resampled;             // set when slots were sampled again: the caller checks again
   task::RelaxedPlanCheck out;  // the verdict being built
-  std::map<int, int> carried;  // object -> the slot an earlier relaxed action carried it to
+
+  Pass(GeometricChecker& c, const task::State& state, const DecodedState& decoded, bool resample_allowed,
+       bool& resampled_flag)
+      : RelaxedWalk(state, decoded, c.ctx_.world_of(state, decoded), c.ctx_.realized_of(state), resample_allowed),
+        checker(c), resampled(resampled_flag) {}
+  bool reject(const std::vector<std::optional<task::FactId>>& facts, Learned kind) override {
+    return checker.reject(*this, facts, kind);
+  }
+  void resample(const std::vector<int>& misplaced) override { checker.resample(*this, misplaced); }
 };
 
 // Alg. 1 on each action of the relaxed plan, layer by layer; the first that learns facts or resamples a
@@ -112,12 +54,12 @@ task::RelaxedPlanCheck GeometricChecker::check_once(const task::State& s, const 
                                                     bool may_resample, bool& resampled) {
   const TaskGeometry& g = ctx_.geometry;
   const DecodedState d = g.decode(s);
-  Pass p{s, d, ctx_.world_of(s, d), ctx_.realized_of(s), may_resample, resampled, {}, {}};
+  Pass p(*this, s, d, may_resample, resampled);
   for (const auto& layer : relaxed.relaxed_plan.layers) {
     for (task::ActionId a : layer) {
       const ActionRef r = g.action(a);
-      if (r.kind == ActionRef::Kind::Move && check_move(p, r)) return p.out;
-      if (r.kind == ActionRef::Kind::MoveHolding && check_move_holding(p, r)) return p.out;
+      if (r.kind == ActionRef::Kind::Move && alg1_.move(p, r)) return p.out;
+      if (r.kind == ActionRef::Kind::MoveHolding && alg1_.move_holding(p, r)) return p.out;
     }
   }
   return p.out;
@@ -150,99 +92,6 @@ void GeometricChecker::resample(Pass& p, const std::vector<int>& misplaced) {
   p.resampled = true;
 }
 
-bool GeometricChecker::check_move(Pass& p, const ActionRef& r) {
-  const TaskGeometry& g = ctx_.geometry;
-  const std::optional<Pose> at = ctx_.slots.pose(r.object, r.to_slot);
-  if (!at) return false;  // a slot nothing has been carried to yet: nothing to check
-  WorldView w = p.world;
-  w.poses[r.object] = *at;
-  w.present[r.object] = true;
-  ctx_.slots.rules().clear_zone(r.object, r.to_slot, w);
-  const reasoning::ReachAnswer ans = ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
-  if (ans.ok) return false;
-  if (ans.blockers.empty()) return reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach);
-  // Blockers where the state has them are critical; blockers only the relaxed plan carried there say that
-  // their new place is bad: it is sampled again.
-  std::vector<std::optional<task::FactId>> facts;
-  std::vector<int> misplaced;
-  for (const std::string& name : ans.blockers) {
-    const int b = ctx_.reasoner.object_index(name);
-    if (p.carried.find(b) == p.carried.end()) facts.push_back(g.iscrit(b, r.object, r.to_slot, r.arm));
-    else misplaced.push_back(b);
-  }
-  if (reject(p, facts, Learned::IsCrit)) return true;
-  if (!misplaced.empty() && p.may_resample) {
-    resample(p, misplaced);
-    return true;
-  }
-  std::vector<std::optional<task::FactId>> infeas;
-  for (int b : misplaced) infeas.push_back(g.infeas(b, p.carried[b]));
-  return reject(p, infeas, Learned::Infeas);  // nothing new to learn: let the search find out
-}
 
-bool GeometricChecker::check_move_holding(Pass& p, const ActionRef& r) {
-  const TaskGeometry& g = ctx_.geometry;
-  const Pose from = ctx_.slots.pose(r.object, r.from_slot).value_or(p.world.poses[r.object]);
-  const std::optional<int> held = carried_grasp(p.real, p.d, r);
-  WorldView w = p.world;
-  w.poses[r.object] = from;
-  w.present[r.object] = !held.has_value();
-  ctx_.slots.rules().clear_zone(r.object, r.to_slot, w);
-  ctx_.slots.rules().clear_zone(r.object, r.from_slot, w);
-  ctx_.slots.rules().clear_stacked_on(r.object, r.to_slot, w);
-  if (!held) ctx_.slots.rules().clear_known_blockers(p.s, r.object, r.from_slot, r.arm, w);
-  ctx_.slots.rules().clear_known_blockers(p.s, r.object, r.to_slot, r.arm, w);
-  std::optional<Pose> to = ctx_.slots.pose(r.object, r.to_slot);
-  if (!to && ctx_.slots.rules().waits_for_bottom(r.object, r.to_slot)) return false;
-  int grasp = -1;
-  if (!to) {
-    bool placed = false;
-    std::set<std::string> blockers;
-    grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers);
-    if (grasp < 0) {
-      // In the way only where the relaxed plan carried them: an order the search has to find, not a fact
-      // about this arm; their places are sampled again, else nothing is learned.
-      std::vector<int> misplaced;
-      for (const std::string& name : blockers) {
-        const int b = ctx_.reasoner.object_index(name);
-        if (p.carried.count(b)) misplaced.push_back(b);
-      }
-      if (!misplaced.empty()) {
-        if (!p.may_resample) return false;
-        resample(p, misplaced);
-        return true;
-      }
-      // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
-      if (ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot)) return false;
-      return placed ? reject(p, {g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach)
-                    : reject(p, {g.infeas(r.object, r.to_slot)}, Learned::Infeas);
-    }
-    to = ctx_.slots.pose(r.object, r.to_slot);
-  } else {
-    reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
-    if (!t.ok && (held || ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot)) && p.d.slot[r.object] != r.to_slot) {
-      // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
-      t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);
-      t.ok = t.grasp >= 0;
-      if (t.ok) to = ctx_.slots.pose(r.object, r.to_slot);
-    }
-    if (!t.ok) {
-      std::vector<std::optional<task::FactId>> facts;
-      for (const std::string& b : t.blockers)
-        if (b != ctx_.problem.movable[r.object].name)
-          facts.push_back(g.iscrit(ctx_.reasoner.object_index(b), r.object, r.to_slot, r.arm));
-      if (reject(p, facts, Learned::IsCrit)) return true;
-      return !ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot) &&
-             reject(p, {g.infeas(r.object, r.to_slot)}, Learned::Infeas);
-    }
-    grasp = t.grasp;
-  }
-  ctx_.transfer_grasp[{r.object, r.from_slot, r.arm}] = grasp;
-  // The relaxed world in which the object was carried there.
-  p.world.poses[r.object] = *to;
-  p.world.present[r.object] = true;
-  p.carried[r.object] = r.to_slot;
-  return false;
-}
 
 }  // namespace htamp::tamp

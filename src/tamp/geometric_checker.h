@@ -1,9 +1,9 @@
-// The geometric heuristic of HTAMP (paper section 6, Alg. 2, with Alg. 1 for each action): a
-// RelaxedPlanChecker that walks FF's relaxed plan layer by layer in a relaxed world (the state's geometry,
-// objects that earlier relaxed actions carried away standing where they were carried), and asks the
-// reasoner about every Move (reachability: a collision-free grasp) and MoveHolding (spatial: a placement;
-// manipulation: a grasp valid at both ends). On the first failure it names the facts to add: isCrit(o, Q)
-// for the movable objects in the way, else UnReach(arm, Q), or Infeas(Pos, o) when no placement works.
+// The geometric heuristic of HTAMP (paper section 6, Alg. 2, RPG(S, G)): a RelaxedPlanChecker that walks
+// FF's relaxed plan layer by layer in a relaxed world (the state's geometry, objects that earlier relaxed
+// actions carried away standing where they were carried) and runs Alg. 1 (tamp/relaxed_geometric_reasoning.h)
+// on every Move and MoveHolding. The first failure ends the walk with the facts to add (isCrit, UnReach,
+// Infeas), which are counted, narrated and (isCrit) kept in the lemma store; a walk that resampled slots
+// is done again.
 #pragma once
 
 #include <optional>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tamp/hybrid_context.h"
+#include "tamp/relaxed_geometric_reasoning.h"
 #include "task/checked_heuristic.h"
 
 namespace htamp::tamp {
@@ -30,13 +31,9 @@ class GeometricChecker : public task::RelaxedPlanChecker {
 
  private:
   static constexpr int kResamplePasses = 4;  // relaxed-plan checks redone after resampling bad slots
-  struct Pass;  // one walk over the relaxed plan: its relaxed world and the verdict being built
+  struct Pass;  // one walk over the relaxed plan (a RelaxedWalk) and the verdict being built
   task::RelaxedPlanCheck check_once(const task::State& s, const task::Evaluation& relaxed, bool may_resample,
                                     bool& resampled);
-  // Alg. 1 for one relaxed action. True: the walk stops here, with p's verdict.
-  bool check_move(Pass& p, const ActionRef& r);          // reachability
-  bool check_move_holding(Pass& p, const ActionRef& r);  // spatial, then manipulation
-  enum class Learned { IsCrit, UnReach, Infeas };
   // Adds the facts (all of one kind) not yet in the state; true (rejected) if there were any. They count
   // in their kind's stats_, and isCrit facts also go to the lemma store.
   bool reject(Pass& p, const std::vector<std::optional<task::FactId>>& facts, Learned kind);
@@ -44,17 +41,10 @@ class GeometricChecker : public task::RelaxedPlanChecker {
   void resample(Pass& p, const std::vector<int>& misplaced);
 
   HtampContext& ctx_;
+  RelaxedGeometricReasoning alg1_;
   CheckerStats stats_;
   uint64_t placement_ = 0;  // LemmaStore::placement_key of the state being checked
   bool keep_ = false;       // its isCrit facts go to the lemma store
-  std::set<int> goal_objects_;  // objects the goal holds
 };
-
-// Samples a slot's pose for `object` carried by `arm` so that the transfer from `from` works (spatial then
-// manipulation reasoning, up to SlotParams::attempts times); assigns it on success. Shared with the lazy
-// motion planner. Returns the transfer grasp, or -1; `placed` (optional): spatial reasoning found a place;
-// `blockers` (optional): the movable objects in the way of the failed transfers.
-int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
-                std::optional<int> held_grasp, bool* placed = nullptr, std::set<std::string>* blockers = nullptr);
 
 }  // namespace htamp::tamp

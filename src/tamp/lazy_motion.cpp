@@ -8,7 +8,7 @@
 #include "plan/path_timing.h"
 #include "plan/problem_hash.h"
 #include "task/successor.h"
-#include "tamp/geometric_checker.h"
+#include "tamp/relaxed_geometric_reasoning.h"
 
 namespace htamp::tamp {
 
