@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <queue>
+#include <stdexcept>
 
 #include "task/h2_pruning.h"
 #include "task/landmarks.h"
@@ -32,28 +33,27 @@ struct Later {
 using OpenList = std::priority_queue<OpenEntry, std::vector<OpenEntry>, Later>;
 
 // The search's open lists, alternated as in LAMA: each has a priority counter, the non-empty list with
-// the lowest is taken from next and counts up, and progress lowers the preferred lists' counters by the boost.
+// the lowest is taken from next and counts up (preferred lists first on ties, then the others, each in
+// their configured order), and progress lowers the preferred lists' counters by the boost.
 class AlternatingOpenLists {
  public:
-  enum List {
-    kAll,               // all successors by h_FF
-    kHelpful,           // successors by helpful actions by h_FF
-    kLandmarks,         // all successors by the landmark count
-    kLandmarksHelpful,  // successors by helpful actions by the landmark count
-    kNovelty,           // all successors by the parent's novelty among the states with its h_FF, then by that h
-    kLists
-  };
+  AlternatingOpenLists(const std::vector<OpenListSpec>& specs, int preferred_boost)
+      : lists_(specs.size()), priority_(specs.size(), 0), preferred_boost_(preferred_boost) {
+    for (bool preferred : {true, false})
+      for (size_t k = 0; k < specs.size(); ++k)
+        if (specs[k].preferred == preferred) scan_.push_back(static_cast<int>(k));
+    for (size_t k = 0; k < specs.size(); ++k)
+      if (specs[k].preferred) preferred_.push_back(static_cast<int>(k));
+  }
 
-  explicit AlternatingOpenLists(int preferred_boost) : preferred_boost_(preferred_boost) {}
-
-  void push(List list, int key, int parent, ActionId action) {
+  void push(int list, int key, int parent, ActionId action) {
     lists_[list].push(OpenEntry{key, sequence_++, parent, action});
   }
 
-  // From the non-empty list with the lowest counter (preferred lists win ties); nothing when all are empty.
+  // From the non-empty list with the lowest counter; nothing when all are empty.
   std::optional<OpenEntry> pop() {
     int q = -1;
-    for (int k : {kHelpful, kLandmarksHelpful, kAll, kLandmarks, kNovelty})
+    for (int k : scan_)
       if (!lists_[k].empty() && (q < 0 || priority_[k] < priority_[q])) q = k;
     if (q < 0) return std::nullopt;
     ++priority_[q];
@@ -63,16 +63,21 @@ class AlternatingOpenLists {
   }
 
   void boost_preferred() {
-    priority_[kHelpful] -= preferred_boost_;
-    priority_[kLandmarksHelpful] -= preferred_boost_;
+    for (int k : preferred_) priority_[k] -= preferred_boost_;
   }
 
  private:
-  OpenList lists_[kLists];
-  long priority_[kLists] = {};
-  long sequence_ = 0;  // shared by the lists
+  std::vector<OpenList> lists_;
+  std::vector<long> priority_;
+  std::vector<int> scan_;       // the order ties are broken in
+  std::vector<int> preferred_;  // the lists boosted on progress
+  long sequence_ = 0;           // shared by the lists
   int preferred_boost_;
 };
+
+bool uses(const std::vector<OpenListSpec>& specs, OpenListKey key) {
+  return std::any_of(specs.begin(), specs.end(), [key](const OpenListSpec& s) { return s.key == key; });
+}
 
 struct Node {
   int parent;
@@ -91,8 +96,10 @@ class BestFirstSearch {
         exhausted_(options.goal.empty() ? SearchStatus::Unsolvable : SearchStatus::Failed),
         successors_(task),
         registry_(task.num_facts()),
-        open_(options.preferred_boost) {
-    if (options.use_novelty) novelty_ = std::make_unique<NoveltyTable>(task.num_facts());
+        open_(options.open_lists, options.preferred_boost) {
+    if (options.open_lists.empty()) throw std::invalid_argument("best-first search needs at least one open list");
+    for (const OpenListSpec& spec : options.open_lists) helpful_lists_ = helpful_lists_ || spec.preferred;
+    if (uses(options.open_lists, OpenListKey::NoveltyThenFf)) novelty_ = std::make_unique<NoveltyTable>(task.num_facts());
   }
 
   SearchResult run() {
@@ -138,6 +145,7 @@ class BestFirstSearch {
   StateRegistry registry_;
   std::vector<Node> nodes_;
   AlternatingOpenLists open_;
+  bool helpful_lists_ = false;  // some list takes only the successors by helpful actions
   std::unique_ptr<NoveltyTable> novelty_;
   int best_h_ = -1, best_lm_ = -1;
   std::vector<ActionId> applicable_;
@@ -164,7 +172,7 @@ SearchStatus BestFirstSearch::search() {
 
 void BestFirstSearch::build_components() {
   if (options_.h2_dead_ends) h2_ = std::make_unique<ProbedH2DeadEnds>(task_, options_.h2_max_facts, options_.h2_probe);
-  if (options_.use_landmarks && options_.goal.empty()) {
+  if (uses(options_.open_lists, OpenListKey::LandmarkCount) && options_.goal.empty()) {
     landmarks_ = std::make_unique<LandmarkGraph>(task_, start_, options_.deadline, options_.goal_agenda);
     if (landmarks_->size() == 0) landmarks_.reset();
   }
@@ -238,20 +246,23 @@ bool BestFirstSearch::improves_best(int h, int lm) {
 }
 
 void BestFirstSearch::push_successors(const State& s, int id, const Evaluation& e, int lm) {
-  using Lists = AlternatingOpenLists;
   // Novelty first, h_FF among equal novelty (h fits below 2^24 in the key).
   const int novelty_key = novelty_ ? novelty_->record(s, e.h) * (1 << 24) + std::min(e.h, (1 << 24) - 1) : 0;
   successors_.applicable_actions(s, applicable_);
+  const std::vector<OpenListSpec>& specs = options_.open_lists;
   for (ActionId a : applicable_) {
     if (!forbidden_.empty() && forbidden_.contains(s, a)) continue;
-    const bool helpful = options_.use_helpful_actions &&
-                         std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a);
-    open_.push(Lists::kAll, e.h, id, a);
-    if (helpful) open_.push(Lists::kHelpful, e.h, id, a);
-    if (novelty_) open_.push(Lists::kNovelty, novelty_key, id, a);
-    if (landmarks_) {
-      open_.push(Lists::kLandmarks, lm, id, a);
-      if (helpful) open_.push(Lists::kLandmarksHelpful, lm, id, a);
+    const bool helpful =
+        helpful_lists_ && std::binary_search(e.helpful_actions.begin(), e.helpful_actions.end(), a);
+    for (size_t k = 0; k < specs.size(); ++k) {
+      if (specs[k].preferred && !helpful) continue;
+      switch (specs[k].key) {
+        case OpenListKey::FfHeuristic: open_.push(static_cast<int>(k), e.h, id, a); break;
+        case OpenListKey::LandmarkCount:
+          if (landmarks_) open_.push(static_cast<int>(k), lm, id, a);
+          break;
+        case OpenListKey::NoveltyThenFf: open_.push(static_cast<int>(k), novelty_key, id, a); break;
+      }
     }
   }
 }
@@ -277,6 +288,18 @@ void BestFirstSearch::extract_plan(int id) {
 }
 
 }  // namespace
+
+std::vector<OpenListSpec> ff_open_lists() {
+  return {{OpenListKey::FfHeuristic, false}, {OpenListKey::FfHeuristic, true}};
+}
+
+std::vector<OpenListSpec> lama_open_lists(bool novelty) {
+  std::vector<OpenListSpec> lists = ff_open_lists();
+  lists.push_back({OpenListKey::LandmarkCount, false});
+  lists.push_back({OpenListKey::LandmarkCount, true});
+  if (novelty) lists.push_back({OpenListKey::NoveltyThenFf, false});
+  return lists;
+}
 
 SearchResult greedy_best_first_search(const Task& task, Heuristic& heuristic, const State& start,
                                       const BestFirstOptions& options) {

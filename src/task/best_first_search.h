@@ -1,15 +1,13 @@
 // Greedy best-first search on h, complete: FF's fall-back when enforced hill-climbing fails, and a
 // search mode of its own.
 //
-// Lazy evaluation (a node is evaluated when it is taken from the open list; its successors enter
-// with its h), a closed list of hashed bit-set states, and optionally a second open list with only
-// the successors reached by helpful actions, alternated with the first and boosted whenever h
-// improves. Optionally (use_landmarks) the landmark-count heuristic (landmarks.h) guides two more
-// open lists, alternated with h_FF's as in LAMA; h_FF still detects dead ends. Optionally
-// (use_novelty) one more list orders the successors by their parent's novelty among the states
-// of equal h_FF (novelty.h), then by h_FF, so plateaus are explored breadth-wise. Ties are broken
-// first-in first-out, so the search is deterministic. When the open lists run empty, the task is
-// proven unsolvable.
+// Lazy evaluation (a node is evaluated when it is taken from an open list; its successors enter with
+// its keys), a closed list of hashed bit-set states, and open lists composed from components
+// (OpenListSpec: a key, and whether the list takes only successors by helpful actions), alternated as
+// in LAMA, the preferred lists boosted whenever a key improves. Keys: h_FF; the landmark count
+// (landmarks.h; h_FF still detects dead ends); the parent's novelty among the states of equal h_FF
+// (novelty.h), then h_FF, which explores plateaus breadth-wise. Ties are broken first-in first-out, so
+// the search is deterministic. When the open lists run empty, the task is proven unsolvable.
 #pragma once
 
 #include "task/deadline.h"
@@ -20,12 +18,27 @@ namespace htamp::task {
 
 class PatternDeadEnds;
 
+// What an open list orders its successors by (the keys of their parent).
+enum class OpenListKey {
+  FfHeuristic,    // h_FF
+  LandmarkCount,  // landmarks not yet reached (landmarks.h); no entries on a task with no landmarks
+  NoveltyThenFf,  // novelty among the evaluated states with the same h_FF, then h_FF (novelty.h)
+};
+
+// One open list: its key, and whether it takes only the successors by helpful actions (a preferred
+// list: taken from first on ties and boosted by BestFirstOptions::preferred_boost on progress).
+struct OpenListSpec {
+  OpenListKey key = OpenListKey::FfHeuristic;
+  bool preferred = false;
+};
+
+// FF's fall-back search: h_FF over all successors and over those by helpful actions.
+std::vector<OpenListSpec> ff_open_lists();
+// LAMA's alternation: FF's lists and the landmark count's two, then (with `novelty`) the novelty list.
+std::vector<OpenListSpec> lama_open_lists(bool novelty);
+
 struct BestFirstOptions {
-  bool use_helpful_actions = true;
-  bool use_landmarks = false;
-  // A further open list (novelty.h): successors ordered by their parent's novelty among the evaluated
-  // states with the same h_FF, then by h_FF; it explores plateaus where h_FF alone circles.
-  bool use_novelty = false;
+  std::vector<OpenListSpec> open_lists = ff_open_lists();  // at least one
   std::vector<std::vector<FactId>> goal_agenda;  // orders the goal landmarks (landmarks.h); may be empty
   int preferred_boost = 1000;
   Deadline deadline;

@@ -148,16 +148,19 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
     if (auto stop = compute_pattern_dead_ends(task, start, options, options.first_patterns, out, dead_ends))
       return stop_with(*stop);
   BestFirstOptions bfs;
-  if (options.landmarks_in_best_first && options.goal_agenda && heuristic.supports_other_goals())
+  const bool landmark_lists = std::any_of(options.best_first_lists.begin(), options.best_first_lists.end(),
+                                          [](const OpenListSpec& l) { return l.key == OpenListKey::LandmarkCount; });
+  if (landmark_lists && options.goal_agenda && heuristic.supports_other_goals())
     bfs.goal_agenda = compute_goal_agenda(task);
   bfs.deadline = options.deadline;
-  bfs.use_novelty = options.novelty_in_best_first;
   bfs.validator = options.validator;
   auto best_first = [&](long max_states) {
     bfs.pattern_dead_ends = dead_ends.get();
     // Not where the projections found dead ends: the landmark count rewards reaching landmarks early,
     // which leads into them (elevator 124: 1 000 expansions without it, 770 000 with it and unsolved).
-    bfs.use_landmarks = options.landmarks_in_best_first && !dead_ends;
+    bfs.open_lists.clear();
+    for (const OpenListSpec& l : options.best_first_lists)
+      if (!(dead_ends && l.key == OpenListKey::LandmarkCount)) bfs.open_lists.push_back(l);
     bfs.max_states = max_states;
     out.result = greedy_best_first_search(task, heuristic, start, bfs);
     total += out.result.statistics;

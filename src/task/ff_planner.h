@@ -29,10 +29,10 @@ struct PlannerOptions {
   // When enforced hill-climbing along the goal agenda fails, try once more with detours: before each
   // entry, reach the landmarks reasonably ordered before its goals (reasonable_orderings.h).
   bool reasonable_orderings = true;
-  // The best-first search (fall-back or mode) also follows the landmark count, as LAMA does.
-  bool landmarks_in_best_first = true;
-  // The best-first search also follows novelty within h_FF's plateaus (BestFirstOptions::use_novelty).
-  bool novelty_in_best_first = true;
+  // The best-first search's open lists (fall-back or mode): h_FF's, the landmark count's as LAMA does,
+  // and novelty within h_FF's plateaus. The landmark lists are left out where the projections found
+  // dead ends.
+  std::vector<OpenListSpec> best_first_lists = lama_open_lists(/*novelty=*/true);
   // Projection dead-end detection, never on tasks with dynamic facts (the projections do not model
   // them). In two rounds: small projections (`first_patterns`) before best-first search (once the
   // climbs have failed); when best-first search then registers `first_round_states` states without a

@@ -80,7 +80,8 @@ TEST(FfPlanner, DetoursSolveWhatTheGoalAgendaCannot) {
   FfHeuristic ff(l.task);
   PlannerOptions o;
   o.max_plateau_evaluations = 30;  // small plateau searches, so that only good guidance gets through
-  o.landmarks_in_best_first = false;
+  o.best_first_lists = ff_open_lists();  // without the landmark lists
+  o.best_first_lists.push_back({OpenListKey::NoveltyThenFf, false});
   PlannerOptions plain = o;
   plain.reasonable_orderings = false;
   PlannerResult without = plan_with_ff_strategy(l.task, ff, initial_state(l.task), plain);

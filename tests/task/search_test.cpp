@@ -118,7 +118,7 @@ TEST(BestFirstSearch, WithoutHelpfulActionsAlsoSolves) {
   testing::Loaded l = load(data_file("adl-domain.pddl"), data_file("adl-problem.pddl"));
   FfHeuristic ff(l.task);
   BestFirstOptions o;
-  o.use_helpful_actions = false;
+  o.open_lists = {{OpenListKey::FfHeuristic, false}};  // no preferred list: helpful actions unused
   SearchResult r = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
   ASSERT_EQ(r.status, SearchStatus::Solved);
   EXPECT_TRUE(valid_in_pddl(l, r.plan));
@@ -160,7 +160,7 @@ TEST(BestFirstSearch, WithNoveltyListSolvesAndIsDeterministic) {
     testing::Loaded l = load(data_file(domain), data_file(problem));
     FfHeuristic ff(l.task);
     BestFirstOptions o;
-    o.use_novelty = true;
+    o.open_lists.push_back({OpenListKey::NoveltyThenFf, false});
     SearchResult a = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
     SearchResult b = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
     ASSERT_EQ(a.status, SearchStatus::Solved) << problem;
@@ -176,7 +176,7 @@ TEST(BestFirstSearch, WithNoveltyListStillProvesUnsolvable) {
   FfHeuristic ff(l.task);
   BestFirstOptions o;
   o.h2_dead_ends = false;
-  o.use_novelty = true;
+  o.open_lists.push_back({OpenListKey::NoveltyThenFf, false});
   SearchResult r = greedy_best_first_search(l.task, ff, initial_state(l.task), o);
   EXPECT_EQ(r.status, SearchStatus::Unsolvable);
   EXPECT_EQ(r.statistics.expanded, 5);
