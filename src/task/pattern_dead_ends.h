@@ -69,6 +69,7 @@ class PatternDeadEnds {
   };
 
  private:
+  class Builder;  // pattern_dead_ends.cpp
   struct Pattern {
     std::vector<std::pair<FactId, int>> object_facts;  // concrete fact, local bit (after the common ones)
     std::vector<Bits> dead;                            // sorted
