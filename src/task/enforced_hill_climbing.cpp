@@ -1,6 +1,7 @@
 #include "task/enforced_hill_climbing.h"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_map>
 
 #include "task/state_registry.h"
@@ -40,122 +41,174 @@ bool deletes_added_goal(const Task& task, const std::vector<FactId>& goal, const
   return false;
 }
 
+// One run of enforced hill-climbing (see enforced_hill_climbing.h): from the current state, a
+// breadth-first search for a state with a smaller h, then its path committed (through the validator,
+// which may refuse a transition and teach its state facts), until the goal holds.
+class EnforcedHillClimbing {
+ public:
+  EnforcedHillClimbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options)
+      : task_(task),
+        heuristic_(heuristic),
+        start_(start),
+        options_(options),
+        goal_(options.goal.empty() ? task.goal : options.goal),
+        successors_(task),
+        visited_(task.num_facts()) {}
+
+  SearchResult run() {
+    current_ = start_;
+    current_eval_ = evaluate_and_learn(task_, heuristic_, current_, goal_, stats());
+    if (current_eval_.dead_end) return clock_.finish(result_, SearchStatus::Unsolvable);
+    try {
+      return clock_.finish(result_, climb());
+    } catch (const TimeoutError&) {
+      return clock_.finish(result_, SearchStatus::Timeout);
+    }
+  }
+
+ private:
+  SearchStatus climb();
+  // Breadth-first from the current state to one with a smaller h: the node found (its state and
+  // evaluation in found_), else -1; a status when a budget ends the search.
+  int improve(std::optional<SearchStatus>& end);
+  // The successors of node `head` into the breadth-first layer; the new node with a smaller h, or -1.
+  int expand(size_t head);
+  // Commits the path to node `found`; false when the validator refused a transition (the current state
+  // then has the facts it taught), with `end` set if that state is a dead end.
+  bool commit(int found, std::optional<SearchStatus>& end);
+  // Facts a refused transition taught about a state: re-applied whenever the search meets that state
+  // again, so that a refusal cannot send EHC round in a cycle.
+  void recall(State& s) const {
+    if (taught_.empty()) return;
+    auto it = taught_.find(s);
+    if (it != taught_.end()) add_facts(task_, s, it->second);
+  }
+  SearchStatistics& stats() { return result_.statistics; }
+
+  SearchClock clock_;
+  SearchResult result_;
+  const Task& task_;
+  Heuristic& heuristic_;
+  const State& start_;
+  const EhcOptions& options_;
+  const std::vector<FactId>& goal_;
+  SuccessorGenerator successors_;
+  ForbiddenTransitions forbidden_;
+  std::unordered_map<State, std::vector<FactId>, StateHash> taught_;
+  StateRegistry visited_;
+  std::vector<BfsNode> nodes_;
+  std::vector<ActionId> applicable_;
+  State current_;
+  Evaluation current_eval_;
+  State found_state_;
+  Evaluation found_eval_;
+};
+
+SearchStatus EnforcedHillClimbing::climb() {
+  while (!current_.contains_all(goal_)) {
+    std::optional<SearchStatus> end;
+    const int found = improve(end);
+    if (end) return *end;
+    if (found < 0) return SearchStatus::Failed;
+    if (!commit(found, end)) {
+      if (end) return *end;
+      continue;
+    }
+    current_ = std::move(found_state_);
+    current_eval_ = std::move(found_eval_);
+  }
+  result_.end_state = current_;
+  return SearchStatus::Solved;
+}
+
+int EnforcedHillClimbing::improve(std::optional<SearchStatus>& end) {
+  visited_.clear();
+  nodes_.clear();
+  visited_.insert(current_);
+  nodes_.push_back(BfsNode{-1, -1, current_, current_eval_.helpful_actions});
+  const long evaluated_at_start = stats().evaluated;
+  for (size_t head = 0; head < nodes_.size(); ++head) {
+    options_.deadline.check();
+    if ((options_.max_evaluations > 0 && stats().evaluated > options_.max_evaluations) ||
+        (options_.max_plateau_evaluations > 0 &&
+         stats().evaluated - evaluated_at_start > options_.max_plateau_evaluations)) {
+      end = SearchStatus::Failed;
+      return -1;
+    }
+    const int found = expand(head);
+    if (found >= 0) return found;
+    if (static_cast<long>(nodes_.size()) > options_.max_states_per_iteration) break;
+  }
+  return -1;
+}
+
+int EnforcedHillClimbing::expand(size_t head) {
+  const State s = nodes_[head].state;
+  ++stats().expanded;
+  if (options_.helpful_actions_only) {
+    applicable_ = std::move(nodes_[head].helpful);
+  } else {
+    successors_.applicable_actions(s, applicable_);
+  }
+  nodes_[head].helpful.clear();
+  for (ActionId a : applicable_) {
+    if (!forbidden_.empty() && forbidden_.contains(s, a)) continue;
+    State t = apply(task_, s, a);
+    ++stats().generated;
+    recall(t);
+    if (!visited_.insert(t).second) continue;
+    const int id = static_cast<int>(nodes_.size());
+    Evaluation e = evaluate_and_learn(task_, heuristic_, t, goal_, stats());
+    if (e.dead_end) continue;
+    if (options_.added_goal_deletion && deletes_added_goal(task_, goal_, s, t, e.relaxed_plan)) continue;
+    if (!e.learned_facts.empty()) visited_.insert(t);
+    nodes_.push_back(BfsNode{static_cast<int>(head), a, t, {}});
+    if (e.h < current_eval_.h) {
+      found_state_ = std::move(t);
+      found_eval_ = std::move(e);
+      return id;
+    }
+    nodes_[id].helpful = std::move(e.helpful_actions);
+    if (static_cast<long>(nodes_.size()) > options_.max_states_per_iteration) break;
+  }
+  return -1;
+}
+
+bool EnforcedHillClimbing::commit(int found, std::optional<SearchStatus>& end) {
+  std::vector<ActionId> path;
+  for (int n = found; nodes_[n].parent >= 0; n = nodes_[n].parent) path.push_back(nodes_[n].action);
+  std::reverse(path.begin(), path.end());
+  if (!options_.validator) {
+    result_.plan.insert(result_.plan.end(), path.begin(), path.end());
+    return true;
+  }
+  State s = current_;
+  for (ActionId a : path) {
+    State t = apply(task_, s, a);
+    TransitionCheck check = options_.validator->check(s, a, t);
+    if (!check.accepted) {
+      ++stats().rejected_transitions;
+      State updated = s;
+      add_facts(task_, updated, check.facts_to_add);
+      if (updated == s)
+        forbidden_.add(s, a);
+      else
+        taught_[s] = check.facts_to_add;
+      current_ = updated;
+      current_eval_ = evaluate_and_learn(task_, heuristic_, current_, goal_, stats());
+      if (current_eval_.dead_end) end = SearchStatus::Failed;
+      return false;
+    }
+    result_.plan.push_back(a);
+    s = std::move(t);
+  }
+  return true;
+}
+
 }  // namespace
 
 SearchResult enforced_hill_climbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options) {
-  SearchClock clock;
-  SearchResult result;
-  SearchStatistics& stats = result.statistics;
-  auto finish = [&](SearchStatus status) { return clock.finish(result, status); };
-
-  SuccessorGenerator successors(task);
-  ForbiddenTransitions forbidden;
-  // Facts a refused transition taught about a state: re-applied whenever the search meets that state
-  // again, so that a refusal cannot send EHC round in a cycle.
-  std::unordered_map<State, std::vector<FactId>, StateHash> taught;
-  auto recall = [&](State& s) {
-    if (taught.empty()) return;
-    auto it = taught.find(s);
-    if (it != taught.end()) add_facts(task, s, it->second);
-  };
-  StateRegistry visited(task.num_facts());
-  std::vector<BfsNode> nodes;
-  std::vector<ActionId> applicable;
-
-  const std::vector<FactId>& goal = options.goal.empty() ? task.goal : options.goal;
-  State current = start;
-  Evaluation current_eval = evaluate_and_learn(task, heuristic, current, goal, stats);
-  if (current_eval.dead_end) return finish(SearchStatus::Unsolvable);
-
-  try {
-    while (!current.contains_all(goal)) {
-      // Breadth-first search for a state with a smaller h than the current one.
-      visited.clear();
-      nodes.clear();
-      visited.insert(current);
-      nodes.push_back(BfsNode{-1, -1, current, current_eval.helpful_actions});
-      int found = -1;
-      long evaluated_at_start = stats.evaluated;
-      State found_state;
-      Evaluation found_eval;
-      for (size_t head = 0; head < nodes.size() && found < 0; ++head) {
-        options.deadline.check();
-        if (options.max_evaluations > 0 && stats.evaluated > options.max_evaluations) return finish(SearchStatus::Failed);
-        if (options.max_plateau_evaluations > 0 && stats.evaluated - evaluated_at_start > options.max_plateau_evaluations)
-          return finish(SearchStatus::Failed);
-        State s = nodes[head].state;
-        ++stats.expanded;
-        if (options.helpful_actions_only) {
-          applicable = std::move(nodes[head].helpful);
-        } else {
-          successors.applicable_actions(s, applicable);
-        }
-        nodes[head].helpful.clear();
-        for (ActionId a : applicable) {
-          if (!forbidden.empty() && forbidden.contains(s, a)) continue;
-          State t = apply(task, s, a);
-          ++stats.generated;
-          recall(t);
-          if (!visited.insert(t).second) continue;
-          int id = static_cast<int>(nodes.size());
-          Evaluation e = evaluate_and_learn(task, heuristic, t, goal, stats);
-          if (e.dead_end) continue;
-          if (options.added_goal_deletion && deletes_added_goal(task, goal, s, t, e.relaxed_plan)) continue;
-          if (!e.learned_facts.empty()) visited.insert(t);
-          nodes.push_back(BfsNode{static_cast<int>(head), a, t, {}});
-          if (e.h < current_eval.h) {
-            found = id;
-            found_state = std::move(t);
-            found_eval = std::move(e);
-            break;
-          }
-          nodes[id].helpful = std::move(e.helpful_actions);
-          if (static_cast<long>(nodes.size()) > options.max_states_per_iteration) break;
-        }
-        if (static_cast<long>(nodes.size()) > options.max_states_per_iteration) break;
-      }
-      if (found < 0) return finish(SearchStatus::Failed);
-
-      std::vector<ActionId> path;
-      for (int n = found; nodes[n].parent >= 0; n = nodes[n].parent) path.push_back(nodes[n].action);
-      std::reverse(path.begin(), path.end());
-
-      // Commit the path, transition by transition, unless execution refuses one.
-      bool refused = false;
-      if (options.validator) {
-        State s = current;
-        for (ActionId a : path) {
-          State t = apply(task, s, a);
-          TransitionCheck check = options.validator->check(s, a, t);
-          if (!check.accepted) {
-            ++stats.rejected_transitions;
-            State updated = s;
-            add_facts(task, updated, check.facts_to_add);
-            if (updated == s)
-              forbidden.add(s, a);
-            else
-              taught[s] = check.facts_to_add;
-            current = updated;
-            current_eval = evaluate_and_learn(task, heuristic, current, goal, stats);
-            if (current_eval.dead_end) return finish(SearchStatus::Failed);
-            refused = true;
-            break;
-          }
-          result.plan.push_back(a);
-          s = std::move(t);
-        }
-      } else {
-        result.plan.insert(result.plan.end(), path.begin(), path.end());
-      }
-      if (refused) continue;
-      current = std::move(found_state);
-      current_eval = std::move(found_eval);
-    }
-  } catch (const TimeoutError&) {
-    return finish(SearchStatus::Timeout);
-  }
-  result.end_state = current;
-  return finish(SearchStatus::Solved);
+  return EnforcedHillClimbing(task, heuristic, start, options).run();
 }
 
 }  // namespace htamp::task
