@@ -8,20 +8,20 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
-#include "core/random.h"
-#include "core/statistics.h"
 #include <sstream>
 
 #include "cli/command.h"
 #include "collision/collision_world.h"
 #include "core/error.h"
+#include "core/random.h"
+#include "core/statistics.h"
 #include "core/stopwatch.h"
 #include "geometry/kinematics.h"
 #include "geometry/model_paths.h"
 #include "motion/arm_motion_planner.h"
 #include "motion/ompl_logging.h"
 #include "motion/table_scene.h"
-#include "motion/trajectory.h"
+#include "plan/path_timing.h"
 
 namespace htamp::cli {
 namespace {
@@ -160,14 +160,12 @@ void run_demo(const DemoArgs& args, CommandContext& ctx) {
     }
     std::cout << format("  path: %d waypoints, %.3f rad before shortcutting; %d waypoints, %.3f rad after\n",
                         s.raw_waypoints, s.raw_length, s.waypoints, s.length);
-    const motion::JointLimits limits = motion::joint_limits(world.model().arm(arm));
-    const motion::ArmTrajectory traj = motion::time_parameterize(plan.path, limits);
-    const motion::SampledTrajectory samples = motion::sample_trajectory(traj, 250.0);
-    double peak = 0;  // highest joint speed as a fraction of its limit
-    for (const ArmConfig& v : samples.velocities) peak = std::max(peak, (v.cwiseAbs().cwiseQuotient(limits.max_velocity)).maxCoeff());
-    std::cout << format("  trajectory: %.3f s, %zu samples at 250 Hz, peak joint speed %.0f%% of its limit "
-                        "(trapezoidal, rest at each of %zu segments)\n",
-                        traj.duration(), samples.times.size(), 100 * peak, traj.segments.size());
+    // Timed as a plan's trajectory step is (plan/path_timing.h): one smooth profile over the whole path.
+    std::vector<std::vector<double>> rows;
+    for (const ArmConfig& q : plan.path) rows.emplace_back(q.data(), q.data() + q.size());
+    const plan::PlanStep timed = plan::timed_trajectory(arm == Arm::Left ? plan::PlanArm::Left : plan::PlanArm::Right, rows);
+    std::cout << format("  trajectory: %.3f s, %zu rows, no joint above %.2f rad/s\n", timed.times.back(),
+                        timed.times.size(), plan::PathTimingLimits{}.max_joint_speed);
     world.set_arm(arm, goal);  // the next arm plans around this one where it ended
   }
   std::cout << "\nexit code " << worst << (worst == kOk ? " (both arms planned)" : "") << "\n";

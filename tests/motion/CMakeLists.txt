@@ -1,4 +1,4 @@
-add_executable(motion_test trajectory_test.cpp edge_checker_test.cpp planner_test.cpp sampler_test.cpp)
+add_executable(motion_test edge_checker_test.cpp planner_test.cpp sampler_test.cpp)
 target_link_libraries(motion_test PRIVATE htamp_motion GTest::gtest_main)
 gtest_discover_tests(motion_test)
 

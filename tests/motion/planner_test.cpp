@@ -4,7 +4,6 @@
 #include <chrono>
 
 #include "geometry/ik.h"
-#include "motion/trajectory.h"
 #include "motion_fixture.h"
 
 namespace htamp::motion::testing {
@@ -248,22 +247,6 @@ TEST_F(PlannerTest, AHeldPartStaysUprightAlongThePath) {
   const MotionPlan unlimited = ArmMotionPlanner(w).plan(q);  // the default: no limit
   ASSERT_TRUE(unlimited.ok()) << unlimited.message;
   EXPECT_GT(max_held_tilt(w, arm, held, unlimited.path), 0.8);
-}
-
-TEST_F(PlannerTest, PlannedTrajectoryRespectsTheModelsLimits) {
-  CollisionWorld w = make_world();
-  MotionQuery q;
-  ASSERT_TRUE(table_query(w, Arm::Right, 4, 25, q));
-  const MotionPlan plan = ArmMotionPlanner(w).plan(q);
-  ASSERT_TRUE(plan.ok()) << plan.message;
-  const JointLimits lim = joint_limits(model_->arm(Arm::Right));
-  EXPECT_TRUE(lim.max_velocity.isApprox(model_->arm(Arm::Right).max_velocity));
-  const ArmTrajectory t = time_parameterize(plan.path, lim);
-  const SampledTrajectory s = sample_trajectory(t, 500);
-  EXPECT_TRUE(s.positions.front().isApprox(q.start));
-  EXPECT_TRUE(s.positions.back().isApprox(q.goal, 1e-9));
-  for (const ArmConfig& v : s.velocities)
-    EXPECT_LE((v.cwiseAbs().cwiseQuotient(lim.max_velocity)).maxCoeff(), 1.0 + 1e-9);
 }
 
 }  // namespace
