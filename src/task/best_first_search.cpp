@@ -10,6 +10,7 @@
 #include "task/landmarks.h"
 #include "task/novelty.h"
 #include "task/pattern_dead_ends.h"
+#include "task/search_run.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
 
@@ -85,16 +86,12 @@ struct Node {
 };
 
 // One run of the search (see best_first_search.h): its nodes, open lists and optional components.
-class BestFirstSearch {
+class BestFirstSearch : SearchRun {
  public:
   BestFirstSearch(const Task& task, Heuristic& heuristic, const State& start, const BestFirstOptions& options)
-      : task_(task),
-        heuristic_(heuristic),
-        start_(start),
+      : SearchRun(task, heuristic, start, options.goal.empty() ? task.goal : options.goal),
         options_(options),
-        goal_(options.goal.empty() ? task.goal : options.goal),
         exhausted_(options.goal.empty() ? SearchStatus::Unsolvable : SearchStatus::Failed),
-        successors_(task),
         registry_(task.num_facts()),
         open_(options.open_lists, options.preferred_boost) {
     if (options.open_lists.empty()) throw std::invalid_argument("best-first search needs at least one open list");
@@ -102,13 +99,7 @@ class BestFirstSearch {
     if (uses(options.open_lists, OpenListKey::NoveltyThenFf)) novelty_ = std::make_unique<NoveltyTable>(task.num_facts());
   }
 
-  SearchResult run() {
-    try {
-      return clock_.finish(result_, search());
-    } catch (const TimeoutError&) {
-      return clock_.finish(result_, SearchStatus::Timeout);
-    }
-  }
+  SearchResult run() { return clock_.run(result_, [this] { return search(); }); }
 
  private:
   SearchStatus search();
@@ -130,18 +121,9 @@ class BestFirstSearch {
   void copy_node(int from);  // the same path, for a state that learned facts
   void extract_plan(int id);
   bool h2_dead_end(const State& s) { return h2_ && h2_->dead_end(s, goal_, options_.deadline); }
-  SearchStatistics& stats() { return result_.statistics; }
 
-  SearchClock clock_;
-  SearchResult result_;
-  const Task& task_;
-  Heuristic& heuristic_;
-  const State& start_;
   const BestFirstOptions& options_;
-  const std::vector<FactId>& goal_;
   const SearchStatus exhausted_;  // when the open lists run empty
-  SuccessorGenerator successors_;
-  ForbiddenTransitions forbidden_;
   StateRegistry registry_;
   std::vector<Node> nodes_;
   AlternatingOpenLists open_;

@@ -4,6 +4,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "task/search_run.h"
 #include "task/state_registry.h"
 #include "task/successor.h"
 
@@ -44,26 +45,18 @@ bool deletes_added_goal(const Task& task, const std::vector<FactId>& goal, const
 // One run of enforced hill-climbing (see enforced_hill_climbing.h): from the current state, a
 // breadth-first search for a state with a smaller h, then its path committed (through the validator,
 // which may refuse a transition and teach its state facts), until the goal holds.
-class EnforcedHillClimbing {
+class EnforcedHillClimbing : SearchRun {
  public:
   EnforcedHillClimbing(const Task& task, Heuristic& heuristic, const State& start, const EhcOptions& options)
-      : task_(task),
-        heuristic_(heuristic),
-        start_(start),
+      : SearchRun(task, heuristic, start, options.goal.empty() ? task.goal : options.goal),
         options_(options),
-        goal_(options.goal.empty() ? task.goal : options.goal),
-        successors_(task),
         visited_(task.num_facts()) {}
 
   SearchResult run() {
     current_ = start_;
     current_eval_ = evaluate_and_learn(task_, heuristic_, current_, goal_, stats());
     if (current_eval_.dead_end) return clock_.finish(result_, SearchStatus::Unsolvable);
-    try {
-      return clock_.finish(result_, climb());
-    } catch (const TimeoutError&) {
-      return clock_.finish(result_, SearchStatus::Timeout);
-    }
+    return clock_.run(result_, [this] { return climb(); });
   }
 
  private:
@@ -83,17 +76,8 @@ class EnforcedHillClimbing {
     auto it = taught_.find(s);
     if (it != taught_.end()) add_facts(task_, s, it->second);
   }
-  SearchStatistics& stats() { return result_.statistics; }
 
-  SearchClock clock_;
-  SearchResult result_;
-  const Task& task_;
-  Heuristic& heuristic_;
-  const State& start_;
   const EhcOptions& options_;
-  const std::vector<FactId>& goal_;
-  SuccessorGenerator successors_;
-  ForbiddenTransitions forbidden_;
   std::unordered_map<State, std::vector<FactId>, StateHash> taught_;
   StateRegistry visited_;
   std::vector<BfsNode> nodes_;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/stopwatch.h"
+#include "task/deadline.h"
 #include "task/state.h"
 #include "task/task.h"
 
@@ -70,6 +71,15 @@ class SearchClock {
     result.status = status;
     result.statistics.seconds = watch_.seconds();
     return result;
+  }
+  // Runs `search` (it returns the status) and stamps the result; an expired deadline is a Timeout.
+  template <class Search>
+  SearchResult run(SearchResult& result, Search&& search) const {
+    try {
+      return finish(result, search());
+    } catch (const TimeoutError&) {
+      return finish(result, SearchStatus::Timeout);
+    }
   }
 
  private:
