@@ -178,6 +178,11 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
     return std::vector<ArmConfig>{from, to};
   };
 
+  // A candidate given up after the planner's world saw the object carried or put down: the object is put
+  // back where it stands (and out of the hand) before the next candidate plans around it.
+  auto restore_object = [&] {
+    if (o.motion_planner) o.motion_planner->object_placed(object_name, object->pose);
+  };
   for (const Candidate& c : candidates) {
     const Pose grasp_tcp = object->pose * c.grasp.object_T_tcp;
     const Pose pre_tcp = object->pose * c.grasp.object_T_pregrasp();
@@ -204,10 +209,16 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
                                                 c.grasp.object_T_tcp.inverse());
     else
       transfer = std::vector<ArmConfig>{lift->back(), *above_place};
-    if (!transfer) continue;
+    if (!transfer) {
+      restore_object();
+      continue;
+    }
     if (o.motion_planner) o.motion_planner->object_placed(object_name, place);
     auto home = free_motion(retreat->back(), q_home, false);
-    if (!home) continue;
+    if (!home) {
+      restore_object();
+      continue;
+    }
 
     plan::HybridPlan& plan = out.plan;
     plan.problem = {problem.name, plan::problem_hash(problem)};

@@ -40,6 +40,7 @@ class FreeMotionPlanner {
                                                                        const geometry::ArmConfig& goal,
                                                                        const std::string& object,
                                                                        const geometry::Pose& tcp_T_object) = 0;
+  // The object stands at `world_T_object` now, out of any hand (also: put back after a given-up try).
   virtual void object_placed(const std::string& object, const geometry::Pose& world_T_object) = 0;
 };
 

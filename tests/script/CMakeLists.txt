@@ -1,0 +1,3 @@
+add_executable(script_test pick_place_script_test.cpp)
+target_link_libraries(script_test PRIVATE htamp_script GTest::gtest_main)
+gtest_discover_tests(script_test DISCOVERY_TIMEOUT 30)
