@@ -1,0 +1,91 @@
+// The lazy motion planner (Alg. 3's validator, tamp/lazy_motion.h) refuses a transition with the facts
+// that explain it: on the clutter scene a Move to the target's grasp from the start is refused with
+// isCrit facts naming objects of the ring around it (the grasp endpoint is blocked), and the same Move
+// with the ring gone is accepted with its motion.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "../yumi_model.h"
+#include "scene/clutter.h"
+#include "tamp/htamp_planner.h"
+#include "tamp/lazy_motion.h"
+#include "task/successor.h"
+
+namespace htamp::tamp {
+namespace {
+
+using htamp::testing::yumi;
+
+struct ClutterTask {
+  scene::ClutterScene cs;
+  std::vector<std::array<bool, 2>> reaches;
+  SymbolicTask sym;
+};
+
+ClutterTask clutter(bool with_ring) {
+  scene::ClutterParams cp;
+  cp.objects = 15;
+  cp.seed = 1;
+  ClutterTask s{scene::generate_clutter(cp), {}, {}};
+  if (!with_ring) {
+    auto& movable = s.cs.problem.movable;
+    movable.erase(std::remove_if(movable.begin(), movable.end(),
+                                 [&](const scene::MovableObject& m) {
+                                   return std::find(s.cs.ring.begin(), s.cs.ring.end(), m.name) != s.cs.ring.end();
+                                 }),
+                  movable.end());
+  }
+  s.reaches = arm_reach(s.cs.problem, yumi(), reasoning::MotionParams{});
+  s.sym = build_symbolic_task(s.cs.problem, s.reaches, SymbolicOptions{});
+  return s;
+}
+
+// The Move of `arm` to the target's grasp at its start slot.
+task::ActionId move_to_target(const task::Task& t, const std::string& arm, const std::string& conf) {
+  for (task::ActionId a = 0; a < t.num_actions(); ++a) {
+    const std::string n = t.action_name(a);
+    if (n.rfind("(move " + arm + " ", 0) == 0 && n.find(" " + conf + ")") != std::string::npos) return a;
+  }
+  return -1;
+}
+
+task::TransitionCheck check_move(const ClutterTask& s) {
+  const TaskGeometry g(s.sym);
+  reasoning::Reasoner reasoner(s.cs.problem, yumi(), reasoning::MotionParams{}, 1);
+  reasoner.set_arm_reach(s.reaches);
+  SlotTable slots(g, s.cs.problem, SlotParams{});
+  HtampContext ctx{s.cs.problem, g, reasoner, slots, {}, {}};
+  const task::State start = task::initial_state(s.sym.task);
+  LazyMotionValidator validator(ctx, yumi(), start, MotionSettings{});
+  const task::ActionId a = move_to_target(s.sym.task, "rarm", "q-red-r");
+  EXPECT_GE(a, 0);
+  if (a < 0) return {};
+  return validator.check(start, a, task::apply(s.sym.task, start, a));
+}
+
+TEST(LazyMotion, AMoveIntoTheRingIsRefusedWithTheRingsIsCrit) {
+  const ClutterTask s = clutter(true);
+  const task::TransitionCheck c = check_move(s);
+  EXPECT_FALSE(c.accepted);
+  ASSERT_FALSE(c.facts_to_add.empty());
+  for (task::FactId f : c.facts_to_add) {
+    const std::string n = s.sym.task.fact_name(f);
+    ASSERT_EQ(n.rfind("(iscrit ", 0), 0u) << n;
+    EXPECT_NE(n.find(" q-red-r)"), std::string::npos) << n;
+    bool in_ring = false;
+    for (const std::string& b : s.cs.ring) in_ring = in_ring || n == "(iscrit " + b + " q-red-r)";
+    EXPECT_TRUE(in_ring) << n << " names an object outside the ring";
+  }
+}
+
+TEST(LazyMotion, TheSameMoveWithoutTheRingIsAccepted) {
+  const ClutterTask s = clutter(false);
+  const task::TransitionCheck c = check_move(s);
+  EXPECT_TRUE(c.accepted);
+  EXPECT_TRUE(c.facts_to_add.empty());
+}
+
+}  // namespace
+}  // namespace htamp::tamp
