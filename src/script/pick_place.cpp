@@ -18,8 +18,6 @@ using geometry::Arm;
 using geometry::ArmConfig;
 using geometry::Pose;
 
-constexpr double kPi = 3.14159265358979323846;
-
 std::vector<double> row(const ArmConfig& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
 
 ArmConfig home_of(Arm arm) {

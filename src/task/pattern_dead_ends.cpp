@@ -474,8 +474,7 @@ Outcome PatternDeadEnds::Builder::keep(const std::vector<int>& subset, const Lay
 }
 
 PatternDeadEnds::PatternDeadEnds(const Task& task, const State& start, const Deadline& deadline,
-                                 const PatternDeadEndOptions& options)
-    : task_(task) {
+                                 const PatternDeadEndOptions& options) {
   const Stopwatch watch;
   Builder(*this, task, start, deadline, options).grow();
   statistics_.patterns_kept = static_cast<int>(patterns_.size());

@@ -77,7 +77,6 @@ class PatternDeadEnds {
   Bits project_common(const State& s) const;
   static bool recognizes(const Pattern& p, const Bits& common, const State& s);
 
-  const Task& task_;
   std::vector<std::pair<FactId, int>> common_facts_;  // facts about no goal object, same bits in every pattern
   std::vector<Pattern> patterns_;
   PatternDeadEndStatistics statistics_;
