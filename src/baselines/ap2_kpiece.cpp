@@ -18,6 +18,7 @@
 #include "core/random.h"
 #include "core/seed.h"
 #include "sim/executor.h"
+#include "plan/path_timing.h"
 #include "plan/problem_hash.h"
 #include "sim/verdict.h"
 
@@ -173,7 +174,7 @@ class Ap2Search {
   // Close on the target, lift along `from` -> `lift` in 1 s, hold.
   std::vector<plan::PlanStep> grasp_and_lift(const std::vector<double>& from, const std::array<double, 7>& lift) const {
     const int a = options_.propagator.arm;
-    const plan::PlanArm arm = a == 0 ? plan::PlanArm::Left : plan::PlanArm::Right;
+    const plan::PlanArm arm = plan::plan_arm(geometry::arm_of(a));
     const std::string who = std::string(kArmName[a]) + " " + target_->name;
     std::vector<plan::PlanStep> steps;
     plan::PlanStep close = plan::gripper_step(arm, plan::GripperCommand::Close, std::nullopt, 0.6);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plan/path_timing.h"
 #include "sim/executor.h"
 
 namespace htamp::baselines {
@@ -175,7 +176,7 @@ void MujocoPropagator::propagate(const double* from, const double* qdot, double*
 plan::PlanStep knots_to_trajectory(const MujocoPropagator& propagator, const std::vector<const double*>& states) {
   plan::PlanStep step;
   step.kind = plan::StepKind::Trajectory;
-  step.arm = propagator.options().arm == 0 ? plan::PlanArm::Left : plan::PlanArm::Right;
+  step.arm = plan::plan_arm(geometry::arm_of(propagator.options().arm));
   for (const double* s : states) {
     step.times.push_back(propagator.knot_time(std::lround(s[StateLayout::kSteps])));
     step.positions.emplace_back(s + StateLayout::kKnot, s + StateLayout::kKnot + 7);

@@ -161,9 +161,7 @@ void run_demo(const DemoArgs& args, CommandContext& ctx) {
     std::cout << format("  path: %d waypoints, %.3f rad before shortcutting; %d waypoints, %.3f rad after\n",
                         s.raw_waypoints, s.raw_length, s.waypoints, s.length);
     // Timed as a plan's trajectory step is (plan/path_timing.h): one smooth profile over the whole path.
-    std::vector<std::vector<double>> rows;
-    for (const ArmConfig& q : plan.path) rows.emplace_back(q.data(), q.data() + q.size());
-    const plan::PlanStep timed = plan::timed_trajectory(arm == Arm::Left ? plan::PlanArm::Left : plan::PlanArm::Right, rows);
+    const plan::PlanStep timed = plan::timed_path(arm, plan.path);
     std::cout << format("  trajectory: %.3f s, %zu rows, no joint above %.2f rad/s\n", timed.times.back(),
                         timed.times.size(), plan::PathTimingLimits{}.max_joint_speed);
     world.set_arm(arm, goal);  // the next arm plans around this one where it ended

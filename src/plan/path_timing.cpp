@@ -70,4 +70,10 @@ PlanStep timed_trajectory(PlanArm arm, const std::vector<std::vector<double>>& w
   return s;
 }
 
+PlanStep timed_path(geometry::Arm arm, const std::vector<geometry::ArmConfig>& path, const PathTimingLimits& limits) {
+  std::vector<std::vector<double>> rows;
+  for (const geometry::ArmConfig& q : path) rows.emplace_back(q.data(), q.data() + q.size());
+  return timed_trajectory(plan_arm(arm), rows, limits);
+}
+
 }  // namespace htamp::plan

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "geometry/types.h"
 #include "plan/plan.h"
 
 namespace htamp::plan {
@@ -18,5 +19,9 @@ struct PathTimingLimits {
 // dropped; a single distinct waypoint gives a hold of min_duration.
 PlanStep timed_trajectory(PlanArm arm, const std::vector<std::vector<double>>& waypoints,
                           const PathTimingLimits& limits = {});
+// The same for one arm's path of configurations (a planner's output).
+PlanStep timed_path(geometry::Arm arm, const std::vector<geometry::ArmConfig>& path, const PathTimingLimits& limits = {});
+// The plan's name of one arm.
+constexpr PlanArm plan_arm(geometry::Arm arm) { return arm == geometry::Arm::Left ? PlanArm::Left : PlanArm::Right; }
 
 }  // namespace htamp::plan

@@ -74,12 +74,6 @@ std::optional<ArmConfig> solve_ik(const geometry::IkSolver& ik, const Pose& targ
   return r.solutions.front();  // closest to the preferred configuration
 }
 
-std::vector<std::vector<double>> rows(const std::vector<ArmConfig>& path) {
-  std::vector<std::vector<double>> out;
-  for (const ArmConfig& q : path) out.push_back(row(q));
-  return out;
-}
-
 plan::PlanStep labelled(plan::PlanStep s, const std::string& action, int index, const std::string& object) {
   s.action = action;
   s.action_index = index;
@@ -145,7 +139,7 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
 
   const geometry::IkSolver ik(robot, arm);
   const ArmConfig q_start = start_of(problem, arm), q_home = home_of(arm);
-  const plan::PlanArm parm = arm == Arm::Left ? plan::PlanArm::Left : plan::PlanArm::Right;
+  const plan::PlanArm parm = plan::plan_arm(arm);
   const std::string an = geometry::arm_name(arm);
 
   // The object keeps its yaw and is put down at the region's centre: a pure translation, so the hand's
@@ -230,15 +224,15 @@ PickPlaceScript script_pick_place(const scene::Problem& problem, const std::stri
     const std::string put = "(put-down " + an + " " + object_name + " q_place p1)";
     const std::string move2 = "(move " + an + " q_place q_home)";
     plan.steps.push_back(labelled(plan::gripper_step(parm, plan::GripperCommand::Open, c.grasp.opening, 0.4), move1, 0, ""));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*to_pre), fast), move1, 0, ""));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*approach), slow), pick, 1, ""));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *to_pre, fast), move1, 0, ""));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *approach, slow), pick, 1, ""));
     plan.steps.push_back(labelled(plan::gripper_step(parm, plan::GripperCommand::Close, std::nullopt, 0.6), pick, 1, object_name));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*lift), slow), carry, 2, object_name));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*transfer), fast), carry, 2, object_name));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*descend), slow), carry, 2, object_name));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *lift, slow), carry, 2, object_name));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *transfer, fast), carry, 2, object_name));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *descend, slow), carry, 2, object_name));
     plan.steps.push_back(labelled(plan::gripper_step(parm, plan::GripperCommand::Open, c.grasp.opening, 0.5), put, 3, object_name));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*retreat), slow), move2, 4, ""));
-    plan.steps.push_back(labelled(plan::timed_trajectory(parm, rows(*home), fast), move2, 4, ""));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *retreat, slow), move2, 4, ""));
+    plan.steps.push_back(labelled(plan::timed_path(arm, *home, fast), move2, 4, ""));
     out.ok = true;
     out.grasp = c.grasp.name;
     return out;

@@ -20,19 +20,11 @@ using reasoning::ArmConfig;
 
 constexpr int kMoveGraspTries = 4;  // free grasps tried for a Move before it is refused
 constexpr int kSlotResamples = 3;   // new placements tried for a MoveHolding before it is refused
-plan::PlanArm plan_arm(int a) { return a == 0 ? plan::PlanArm::Left : plan::PlanArm::Right; }
-
-std::vector<std::vector<double>> rows(const std::vector<ArmConfig>& path) {
-  std::vector<std::vector<double>> out;
-  for (const ArmConfig& q : path) out.emplace_back(q.data(), q.data() + q.size());
-  return out;
-}
-
 plan::PlanStep trajectory(int arm, const std::vector<ArmConfig>& path, double speed, const std::string& label,
                          const std::string& object) {
   plan::PathTimingLimits limits;
   limits.max_joint_speed = speed;
-  plan::PlanStep s = plan::timed_trajectory(plan_arm(arm), rows(path), limits);
+  plan::PlanStep s = plan::timed_path(arm_of(arm), path, limits);
   s.action = label;
   s.object = object;
   return s;
@@ -40,7 +32,7 @@ plan::PlanStep trajectory(int arm, const std::vector<ArmConfig>& path, double sp
 
 plan::PlanStep gripper(int arm, plan::GripperCommand cmd, std::optional<double> opening, double duration,
                       const std::string& label, const std::string& object) {
-  plan::PlanStep s = plan::gripper_step(plan_arm(arm), cmd, opening, duration);
+  plan::PlanStep s = plan::gripper_step(plan::plan_arm(arm_of(arm)), cmd, opening, duration);
   s.action = label;
   s.object = object;
   return s;

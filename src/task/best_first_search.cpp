@@ -76,10 +76,6 @@ class AlternatingOpenLists {
   int preferred_boost_;
 };
 
-bool uses(const std::vector<OpenListSpec>& specs, OpenListKey key) {
-  return std::any_of(specs.begin(), specs.end(), [key](const OpenListSpec& s) { return s.key == key; });
-}
-
 struct Node {
   int parent;
   ActionId action;
@@ -96,7 +92,7 @@ class BestFirstSearch : SearchRun {
         open_(options.open_lists, options.preferred_boost) {
     if (options.open_lists.empty()) throw std::invalid_argument("best-first search needs at least one open list");
     for (const OpenListSpec& spec : options.open_lists) helpful_lists_ = helpful_lists_ || spec.preferred;
-    if (uses(options.open_lists, OpenListKey::NoveltyThenFf)) novelty_ = std::make_unique<NoveltyTable>(task.num_facts());
+    if (uses_key(options.open_lists, OpenListKey::NoveltyThenFf)) novelty_ = std::make_unique<NoveltyTable>(task.num_facts());
   }
 
   SearchResult run() { return clock_.run(result_, [this] { return search(); }); }
@@ -154,7 +150,7 @@ SearchStatus BestFirstSearch::search() {
 
 void BestFirstSearch::build_components() {
   if (options_.h2_dead_ends) h2_ = std::make_unique<ProbedH2DeadEnds>(task_, options_.h2_max_facts, options_.h2_probe);
-  if (uses(options_.open_lists, OpenListKey::LandmarkCount) && options_.goal.empty()) {
+  if (uses_key(options_.open_lists, OpenListKey::LandmarkCount) && options_.goal.empty()) {
     landmarks_ = std::make_unique<LandmarkGraph>(task_, start_, options_.deadline, options_.goal_agenda);
     if (landmarks_->size() == 0) landmarks_.reset();
   }
@@ -270,6 +266,10 @@ void BestFirstSearch::extract_plan(int id) {
 }
 
 }  // namespace
+
+bool uses_key(const std::vector<OpenListSpec>& lists, OpenListKey key) {
+  return std::any_of(lists.begin(), lists.end(), [key](const OpenListSpec& s) { return s.key == key; });
+}
 
 std::vector<OpenListSpec> ff_open_lists() {
   return {{OpenListKey::FfHeuristic, false}, {OpenListKey::FfHeuristic, true}};

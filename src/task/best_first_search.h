@@ -32,6 +32,9 @@ struct OpenListSpec {
   bool preferred = false;
 };
 
+// Does one of the lists order by `key`?
+bool uses_key(const std::vector<OpenListSpec>& lists, OpenListKey key);
+
 // FF's fall-back search: h_FF over all successors and over those by helpful actions.
 std::vector<OpenListSpec> ff_open_lists();
 // LAMA's alternation: FF's lists and the landmark count's two, then (with `novelty`) the novelty list.

@@ -148,9 +148,7 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
     if (auto stop = compute_pattern_dead_ends(task, start, options, options.first_patterns, out, dead_ends))
       return stop_with(*stop);
   BestFirstOptions bfs;
-  const bool landmark_lists = std::any_of(options.best_first_lists.begin(), options.best_first_lists.end(),
-                                          [](const OpenListSpec& l) { return l.key == OpenListKey::LandmarkCount; });
-  if (landmark_lists && options.goal_agenda && heuristic.supports_other_goals())
+  if (uses_key(options.best_first_lists, OpenListKey::LandmarkCount) && options.goal_agenda && heuristic.supports_other_goals())
     bfs.goal_agenda = compute_goal_agenda(task);
   bfs.deadline = options.deadline;
   bfs.validator = options.validator;

@@ -9,43 +9,17 @@
 #include <vector>
 
 #include "../yumi_model.h"
+#include "heuristic_at_start.h"
 #include "scene/problem_yaml.h"
 #include "script/pick_place.h"
-#include "tamp/geometric_checker.h"
 #include "tamp/htamp_planner.h"
-#include "task/checked_heuristic.h"
-#include "task/ff_heuristic.h"
-#include "task/successor.h"
 
 namespace htamp::tamp {
 namespace {
 
 using htamp::testing::yumi;
 
-struct Learned {
-  std::vector<std::string> facts;
-  CheckerStats stats;
-};
-
-// The facts the geometric heuristic learns in the start state of `p`.
-Learned learned_at_start(const scene::Problem& p) {
-  const reasoning::MotionParams mp;
-  const auto reaches = arm_reach(p, yumi(), mp);
-  const SymbolicTask sym = build_symbolic_task(p, reaches, SymbolicOptions{});
-  const TaskGeometry g(sym);
-  reasoning::Reasoner reasoner(p, yumi(), mp, 1);
-  reasoner.set_arm_reach(reaches);
-  SlotTable slots(g, p, SlotParams{});
-  HtampContext ctx{p, g, reasoner, slots, {}, {}};
-  GeometricChecker checker(ctx);
-  task::FfHeuristic ff(sym.task);
-  task::CheckedRelaxedPlanHeuristic h(sym.task, ff, checker, 20);
-  const task::Evaluation e = h.evaluate(task::initial_state(sym.task));
-  Learned out;
-  for (task::FactId f : e.learned_facts) out.facts.push_back(sym.task.fact_name(f));
-  out.stats = checker.stats();
-  return out;
-}
+using testing::learned_at_start;
 
 // A learned fact that starts with `prefix` and names `symbol`.
 bool learned(const std::vector<std::string>& facts, const std::string& prefix, const std::string& symbol) {
@@ -57,7 +31,7 @@ bool learned(const std::vector<std::string>& facts, const std::string& prefix, c
 TEST(RelaxedGeometricReasoning, AGoalRegionWithoutRoomIsInfeas) {
   script::PickPlaceScene s = script::make_pick_place_scene(1);
   s.problem.regions.front().size = Eigen::Vector2d(0.01, 0.01);  // smaller than the object's footprint
-  const Learned l = learned_at_start(s.problem);
+  const testing::LearnedAtStart l = learned_at_start(s.problem);
   // Infeas of a's goal position; no arm is blamed for the goal (q-a-g*: a's grasps there).
   EXPECT_TRUE(learned(l.facts, "(infeas ", "p-a-g")) << ::testing::PrintToString(l.facts);
   EXPECT_FALSE(learned(l.facts, "(unreach ", "q-a-g")) << ::testing::PrintToString(l.facts);
@@ -70,7 +44,7 @@ TEST(RelaxedGeometricReasoning, AGoalRegionNoArmCanCarryToIsUnReach) {
   goal.pose.translation().x() = 0.74;  // room enough, beyond the arms' reach
   goal.pose.translation().y() = 0.45;
   goal.size = Eigen::Vector2d(0.12, 0.12);
-  const Learned l = learned_at_start(s.problem);
+  const testing::LearnedAtStart l = learned_at_start(s.problem);
   // UnReach of the carrying arm's grasp at the goal position; the position itself is not infeasible.
   EXPECT_TRUE(learned(l.facts, "(unreach ", "q-a-g")) << ::testing::PrintToString(l.facts);
   EXPECT_FALSE(learned(l.facts, "(infeas ", "p-a-g")) << ::testing::PrintToString(l.facts);

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "../yumi_model.h"
+#include "heuristic_at_start.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "sim/plan_runner.h"
@@ -82,22 +83,9 @@ TEST(Stacking, TrayShelfGetsStackHandoverAndZoneSymbols) {
 // of B (the right arm's configurations for them).
 TEST(Stacking, TrayShelfHeuristicLearnsThatIAndHBlockAAndB) {
   const scene::Problem p = load("domains/tray_shelf/tray_shelf.yaml");
-  const reasoning::MotionParams mp;
-  const auto reaches = arm_reach(p, yumi(), mp);
   SymbolicOptions so;
   so.region_reach = goal_region_reach(p, yumi());
-  const SymbolicTask sym = build_symbolic_task(p, reaches, so);
-  const TaskGeometry g(sym);
-  reasoning::Reasoner reasoner(p, yumi(), mp, 1);
-  reasoner.set_arm_reach(reaches);
-  SlotTable slots(g, p, SlotParams{});
-  HtampContext ctx{p, g, reasoner, slots, {}, {}};
-  GeometricChecker checker(ctx);
-  task::FfHeuristic ff(sym.task);
-  task::CheckedRelaxedPlanHeuristic h(sym.task, ff, checker, 20);
-  const task::Evaluation e = h.evaluate(task::initial_state(sym.task));
-  std::vector<std::string> learned;
-  for (task::FactId f : e.learned_facts) learned.push_back(sym.task.fact_name(f));
+  const std::vector<std::string> learned = testing::learned_at_start(p, so).facts;
   EXPECT_NE(std::find(learned.begin(), learned.end(), "(iscrit i q-a-r)"), learned.end());
   EXPECT_NE(std::find(learned.begin(), learned.end(), "(iscrit h q-b-r)"), learned.end());
 }
