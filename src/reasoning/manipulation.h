@@ -31,7 +31,7 @@ struct PlacePosture {
 struct PlaceSkeleton {
   std::vector<PlacePosture> postures;
   bool slide_in = false;
-  std::vector<collision::Aabb> sweep;  // as PickSkeleton::sweep
+  Sweep sweep;  // as PickSkeleton::sweep
 };
 PlaceSkeleton place_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& scene,
                              const scene::MovableObject& object, const Pose& world_T_place, const scene::Grasp& grasp,

@@ -156,24 +156,18 @@ collision::Aabb object_box(const scene::MovableObject& object, const Pose& world
 }
 
 void add_object_sweep(const scene::MovableObject& object, const Pose& world_T_object, const Eigen::Vector3d& shift,
-                      double margin, std::vector<collision::Aabb>& sweep) {
+                      double margin, Sweep& sweep) {
   collision::Aabb b = object_box(object, world_T_object);
   Pose moved = world_T_object;
   moved.translation() += shift;
   b.merge(object_box(object, moved));
   b.lo.array() -= margin;
   b.hi.array() += margin;
-  sweep.push_back(b);
-}
-
-bool sweep_meets(const std::vector<collision::Aabb>& sweep, const collision::Aabb& box) {
-  for (const collision::Aabb& b : sweep)
-    if (b.overlaps(box)) return true;
-  return false;
+  sweep.add(b);
 }
 
 void add_line_boxes(scene::CollisionScene& scene, Arm arm, const std::vector<ArmConfig>& path, double opening,
-                    double margin, std::vector<collision::Aabb>& sweep) {
+                    double margin, Sweep& sweep) {
   std::vector<collision::Aabb> per_link;
   for (const ArmConfig& q : path) {
     scene.world.set_arm(arm, q, opening);
@@ -185,7 +179,7 @@ void add_line_boxes(scene::CollisionScene& scene, Arm arm, const std::vector<Arm
     if (b.empty()) continue;
     b.lo.array() -= margin;
     b.hi.array() += margin;
-    sweep.push_back(b);
+    sweep.add(b);
   }
 }
 

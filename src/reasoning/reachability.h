@@ -68,22 +68,37 @@ struct PickPosture {
   TcpLine back_out;  // grasp .. pre-grasp
   TcpLine lift;      // grasp .. lifted (computed when back_out is kinematic)
 };
+// Boxes swept by a motion, with their union: most objects of a table are told apart by that one test.
+struct Sweep {
+  std::vector<collision::Aabb> boxes;
+  collision::Aabb bound;
+
+  void add(const collision::Aabb& b) {
+    boxes.push_back(b);
+    bound.merge(b);
+  }
+  bool meets(const collision::Aabb& box) const {
+    if (!bound.overlaps(box)) return false;
+    for (const collision::Aabb& b : boxes)
+      if (b.overlaps(box)) return true;
+    return false;
+  }
+};
 struct PickSkeleton {
   std::vector<PickPosture> postures;
   // Where the postures' arm (per link, per line) and the lifted object go, grown by the sweep margin: only
   // movable objects whose boxes meet one of these can touch them (Reasoner::pick keys its answers by them).
-  std::vector<collision::Aabb> sweep;
+  Sweep sweep;
 };
 // The boxes of the arm's links at every waypoint of a line, merged per link and grown by `margin`, into
 // `sweep` (the scene's arm is moved).
 void add_line_boxes(scene::CollisionScene& scene, Arm arm, const std::vector<ArmConfig>& path, double opening,
-                    double margin, std::vector<collision::Aabb>& sweep);
+                    double margin, Sweep& sweep);
 // The world box of a movable object standing at world_T_object (full size).
 collision::Aabb object_box(const scene::MovableObject& object, const Pose& world_T_object);
 // The box of the object moved straight by `shift` from world_T_object (lifted, lowered), grown by margin.
 void add_object_sweep(const scene::MovableObject& object, const Pose& world_T_object, const Eigen::Vector3d& shift,
-                      double margin, std::vector<collision::Aabb>& sweep);
-bool sweep_meets(const std::vector<collision::Aabb>& sweep, const collision::Aabb& box);
+                      double margin, Sweep& sweep);
 PickSkeleton pick_skeleton(const geometry::IkSolver& ik, scene::CollisionScene& scene, const scene::MovableObject& object,
                            const Pose& world_T_object, const scene::Grasp& grasp, const MotionParams& params,
                            uint64_t seed);

@@ -1,5 +1,7 @@
 #include "reasoning/reasoner.h"
 
+#include <algorithm>
+
 #include "core/stopwatch.h"
 #include "reasoning/shelf_entry.h"
 
@@ -24,13 +26,28 @@ Reasoner::Reasoner(const scene::Problem& problem, const geometry::RobotModel& ro
       seed_(seed),
       scene_(scene::make_collision_scene(robot, problem, reasoning_world(params))),
       ik_{geometry::IkSolver(robot, Arm::Left), geometry::IkSolver(robot, Arm::Right)} {
-  for (const scene::MovableObject& m : problem.movable) grasps_.push_back(scene::object_grasps(problem, m));
+  for (const scene::MovableObject& m : problem.movable) {
+    grasps_.push_back(scene::object_grasps(problem, m));
+    index_.emplace(m.name, static_cast<int>(index_.size()));
+  }
+  boxes_.resize(problem.movable.size());
+}
+
+const collision::Aabb& Reasoner::box_at(int object, const Pose& pose) {
+  RememberedBoxes& r = boxes_[object];
+  for (int k = 0; k < r.count; ++k)
+    if (r.poses[k].matrix() == pose.matrix()) return r.boxes[k];
+  const int k = r.next;
+  r.next = (r.next + 1) % RememberedBoxes::kSize;
+  r.count = std::min(r.count + 1, RememberedBoxes::kSize);
+  r.poses[k] = pose;
+  r.boxes[k] = object_box(problem_.movable[object], pose);
+  return r.boxes[k];
 }
 
 int Reasoner::object_index(const std::string& name) const {
-  for (size_t i = 0; i < problem_.movable.size(); ++i)
-    if (problem_.movable[i].name == name) return static_cast<int>(i);
-  return -1;
+  const auto it = index_.find(name);
+  return it == index_.end() ? -1 : it->second;
 }
 
 void Reasoner::use_world(const WorldView& w) {
@@ -83,7 +100,7 @@ const PickMotion& Reasoner::pick(const WorldView& w0, Arm arm, int object, const
   const PickSkeleton& sk = skeleton(arm, object, at, grasp);
   // The answer depends on the objects the skeleton's sweep meets and the other arm, nothing else.
   const uint64_t world = w0.query_key(object, at, arm, [&](int o, const Pose& p) {
-    return sweep_meets(sk.sweep, object_box(problem_.movable[o], p));
+    return sk.sweep.meets(box_at(o, p));
   });
   const QueryKey key{0, geometry::arm_index(arm), object, grasp, world};
   return cached(cache_.picks, key, stats_.pick_queries, stats_.reachability_seconds, w0, arm, object, at, [&] {
@@ -104,7 +121,7 @@ const PlaceMotion& Reasoner::place(const WorldView& w0, Arm arm, int object, con
   }
   const PlaceSkeleton& skeleton = it->second;
   const uint64_t world = w0.query_key(object, at, arm, [&](int o, const Pose& p) {
-    return sweep_meets(skeleton.sweep, object_box(problem_.movable[o], p));
+    return skeleton.sweep.meets(box_at(o, p));
   });
   const QueryKey key{1, geometry::arm_index(arm), object, grasp, world};
   return cached(cache_.places, key, stats_.place_queries, stats_.manipulation_seconds, w0, arm, object, at, [&] {
@@ -147,11 +164,25 @@ Reasoner::DepthSearch Reasoner::depth_search(const WorldView& w) const {
   return ds;
 }
 
+const std::vector<int>& Reasoner::candidates(DepthSearch& ds, Arm arm, int object) {
+  const auto key = std::make_pair(geometry::arm_index(arm), object);
+  auto it = ds.candidates.find(key);
+  if (it == ds.candidates.end())
+    it = ds.candidates.emplace(key, candidate_grasps(arm, ds.world.poses[object], grasps_[object], params_.max_grasps)).first;
+  return it->second;
+}
+
+const PickMotion& Reasoner::pick(DepthSearch& ds, Arm arm, int object, int grasp) {
+  const auto key = std::make_tuple(geometry::arm_index(arm), object, grasp);
+  auto it = ds.picks.find(key);
+  if (it == ds.picks.end()) it = ds.picks.emplace(key, &pick(ds.world, arm, object, ds.world.poses[object], grasp)).first;
+  return *it->second;
+}
+
 Reasoner::Blocked Reasoner::best_blocked(DepthSearch& ds, Arm arm, int object, const std::set<int>& fixed) {
   Blocked best;
-  const Pose& at = ds.world.poses[object];
-  for (int g : candidate_grasps(arm, at, grasps_[object], params_.max_grasps)) {
-    const PickMotion& m = pick(ds.world, arm, object, at, g);
+  for (int g : candidates(ds, arm, object)) {
+    const PickMotion& m = pick(ds, arm, object, g);
     if (!m.kinematic || m.contacts.hard) continue;
     int d = 0;
     for (const std::string& name : m.contacts.movable) {
@@ -179,12 +210,11 @@ bool Reasoner::removable_within(DepthSearch& ds, int object, int k, const std::s
   if (auto it = ds.within.find(key); it != ds.within.end()) return it->second;
   if (k > 0 && removable_within(ds, object, k - 1, fixed)) return ds.within[key] = true;
   bool found = false;
-  const Pose& at = ds.world.poses[object];
   for (Arm arm : {Arm::Left, Arm::Right}) {
     if (found) break;
     if (!arm_reach_.empty() && !arm_reach_[object][geometry::arm_index(arm)]) continue;
-    for (int g : candidate_grasps(arm, at, grasps_[object], params_.max_grasps)) {
-      const PickMotion& m = pick(ds.world, arm, object, at, g);
+    for (int g : candidates(ds, arm, object)) {
+      const PickMotion& m = pick(ds, arm, object, g);
       if (!m.kinematic || m.contacts.hard) continue;
       if (k == 0 && !m.contacts.movable.empty()) continue;
       bool all = true;

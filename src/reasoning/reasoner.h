@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "geometry/ik.h"
@@ -111,6 +112,17 @@ class Reasoner {
   scene::CollisionScene scene_;
   geometry::IkSolver ik_[2];
   std::vector<std::vector<scene::Grasp>> grasps_;
+  std::map<std::string, int> index_;  // movable object name -> index
+  // object_box of an object at a pose, remembered for the last few poses it was asked at: a world's
+  // objects stand still over thousands of cache look-ups, and each box costs trigonometry.
+  const collision::Aabb& box_at(int object, const Pose& pose);
+  struct RememberedBoxes {
+    static constexpr int kSize = 4;
+    std::array<Pose, kSize> poses;
+    std::array<collision::Aabb, kSize> boxes;
+    int count = 0, next = 0;
+  };
+  std::vector<RememberedBoxes> boxes_;
   GeometryCache cache_;
   ReasonerStats stats_;
   // One removal-depth search: its world, the objects that may not be removed on the way (the one asked
@@ -119,7 +131,13 @@ class Reasoner {
     WorldView world;
     std::set<int> excluded;
     std::map<std::pair<int, int>, bool> within;
+    // Within one world every (arm, object) has the same candidate grasps and every grasp the same pick
+    // answer: looked up once per search, not once per depth tried (answers stay in the cache's map).
+    std::map<std::pair<int, int>, std::vector<int>> candidates;
+    std::map<std::tuple<int, int, int>, const PickMotion*> picks;
   };
+  const std::vector<int>& candidates(DepthSearch& ds, Arm arm, int object);
+  const PickMotion& pick(DepthSearch& ds, Arm arm, int object, int grasp);
   DepthSearch depth_search(const WorldView& w) const;
   int depth(DepthSearch& ds, int object, const std::set<int>& fixed);
   // Can `object` be taken after at most k removals (some grasp's blockers each removable within k - 1)?
