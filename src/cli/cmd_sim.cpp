@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "cli/heartbeat.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "render/frame_recorder.h"
@@ -110,6 +111,7 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
     PhysicsFlags physics;
     RecordingFlags rec;
     bool monitor = false;
+    double heartbeat = 30;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("execute", "run a hybrid plan in MuJoCo and judge the goal by physics");
@@ -120,9 +122,12 @@ void register_execute(CLI::App& app, CommandContext& ctx) {
   cmd->add_flag("--monitor", args->monitor,
                 "re-plan each pick and place from the object's pose read from the simulation (execution monitoring)");
   args->rec.add_to(cmd);
+  add_heartbeat_option(cmd, args->heartbeat);
   cmd->callback([args, &ctx]() {
     const scene::Problem problem = scene::load_problem_file(args->problem);
     const plan::HybridPlan plan = plan::read_plan_file(args->plan);
+    Heartbeat heartbeat(stderr, "htamp execute", args->heartbeat);
+    heartbeat.stage("executing");
     sim::RunOptions options = args->physics.options();
     std::optional<sim::MonitorWithModel> watch;  // the robot model is read only when monitoring
     if (args->monitor) {

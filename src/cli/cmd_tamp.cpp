@@ -15,6 +15,7 @@
 
 #include "baselines/planner.h"
 #include "cli/command.h"
+#include "cli/heartbeat.h"
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "geometry/model_paths.h"
@@ -140,6 +141,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     bool monitor = false;
     bool trace = false;  // the execution's step trace on stderr
     bool log = false;    // the planner's narration (learned facts, validations, samples) on stderr
+    double heartbeat = 30;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("solve", "plan a problem (HTAMP or a baseline), optionally run it in MuJoCo");
@@ -163,13 +165,17 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
   cmd->add_flag("--log", args->log, "print what the planner learns, validates and samples on stderr");
   cmd->add_option("--clearance", args->settings.clearance, "m the hand keeps from movable objects on straight motions (default 0.004)")
       ->check(CLI::Range(0.0, 0.02));
+  add_heartbeat_option(cmd, args->heartbeat);
   cmd->callback([args, &ctx] {
     motion::quiet_ompl_logging();
     const scene::Problem problem = scene::load_problem_file(args->problem);
     baselines::PlannerSettings settings = args->settings;
     settings.log = args->log ? stderr : nullptr;
     const auto planner = baselines::make_planner(args->planner, settings);
+    Heartbeat heartbeat(stderr, "htamp solve", args->heartbeat);
+    heartbeat.stage("planning");
     const baselines::PlannerOutcome r = planner->solve(problem);
+    heartbeat.stage("executing");
     std::printf("planner: %s\n", planner->name());
     std::printf("status: %s\n", baselines::status_name(r.status));
     if (!r.message.empty()) std::printf("message: %s\n", r.message.c_str());

@@ -42,6 +42,20 @@ TEST(SolveCli, LogAndTraceFlagsPrintOnStderr) {
   EXPECT_NE(loud.output.find("trace step"), std::string::npos) << loud.output;
 }
 
+// The pick-and-place solve and its execution take far longer than 10 ms: the heartbeat speaks while
+// planning and while executing, and not at all with --heartbeat 0.
+TEST(SolveCli, HeartbeatSaysTheCommandStillWorks) {
+  const std::string problem = temp("pp_heartbeat.yaml");
+  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
+  const htamp::testing::CommandOutcome beating = run_htamp("solve " + problem + " --seed 1 --execute --heartbeat 0.01");
+  EXPECT_EQ(beating.exit_code, 0) << beating.output;
+  EXPECT_NE(beating.output.find("htamp solve: planning, "), std::string::npos) << beating.output;
+  EXPECT_NE(beating.output.find("htamp solve: executing, "), std::string::npos) << beating.output;
+  const htamp::testing::CommandOutcome still = run_htamp("solve " + problem + " --seed 1 --execute --heartbeat 0");
+  EXPECT_EQ(still.exit_code, 0) << still.output;
+  EXPECT_EQ(still.output.find("htamp solve: "), std::string::npos) << still.output;
+}
+
 TEST(SolveCli, BadInputIsExitTwo) {
   const htamp::testing::CommandOutcome missing = run_htamp("solve " + temp("does-not-exist.yaml"));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
