@@ -26,6 +26,24 @@ scene::ClutterScene clutter(int n, uint64_t seed) {
   return scene::generate_clutter(p);
 }
 
+// A sweep meets exactly the boxes that overlap one of its own: a box inside the union of two L-placed
+// boxes but beside both is not met (the union is only the first, cheap test).
+TEST(Sweep, MeetsWhatOverlapsOneOfItsBoxesNotJustTheirUnion) {
+  auto box = [](double x0, double y0, double x1, double y1) {
+    collision::Aabb b;
+    b.lo << x0, y0, 0;
+    b.hi << x1, y1, 1;
+    return b;
+  };
+  Sweep s;
+  s.add(box(0, 0, 1, 0.2));    // along x
+  s.add(box(0.8, 0, 1, 1));    // up the far side: an L
+  EXPECT_TRUE(s.meets(box(0.4, 0.1, 0.5, 0.3)));   // overlaps the first
+  EXPECT_TRUE(s.meets(box(0.9, 0.6, 1.2, 0.7)));   // overlaps the second
+  EXPECT_FALSE(s.meets(box(0.2, 0.5, 0.6, 0.9)));  // inside the union's box, beside both
+  EXPECT_FALSE(s.meets(box(2, 2, 3, 3)));          // outside the union
+}
+
 TEST(Reachability, ClutterTargetIsBlockedByItsRing) {
   const scene::ClutterScene cs = clutter(15, 1);
   Reasoner r(cs.problem, yumi(), MotionParams{}, 1);
