@@ -175,7 +175,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     Heartbeat heartbeat(stderr, "htamp solve", args->heartbeat);
     heartbeat.stage("planning");
     const baselines::PlannerOutcome r = planner->solve(problem);
-    heartbeat.stage("executing");
+    heartbeat.stage("writing the plan");
     std::printf("planner: %s\n", planner->name());
     std::printf("status: %s\n", baselines::status_name(r.status));
     if (!r.message.empty()) std::printf("message: %s\n", r.message.c_str());
@@ -196,6 +196,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
     for (size_t i = 0; i < r.plan.size(); ++i) std::printf("  %2zu %s\n", i, r.plan[i].c_str());
     if (!args->out.empty()) plan::write_plan_file(r.hybrid, args->out);
     ctx.exit_code = kOk;
+    if (args->execute) heartbeat.stage("executing");
     if (args->execute &&
         !execute_and_judge(problem, r.hybrid, std::string(planner->name()) + " plan", r.thresholds, args->weld,
                             args->monitor, args->trace))

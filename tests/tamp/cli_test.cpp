@@ -15,9 +15,15 @@ using htamp::testing::run_htamp;
 
 std::string temp(const std::string& name) { return testing::TempDir() + "/" + name; }
 
+// Pick-and-place scene 1 written as a problem file of that name; its path.
+std::string pick_place_problem(const std::string& name) {
+  const std::string file = temp(name);
+  std::ofstream(file) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
+  return file;
+}
+
 TEST(SolveCli, SolvesAndWritesThePlan) {
-  const std::string problem = temp("pp1.yaml"), plan = temp("pp1.json");
-  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
+  const std::string problem = pick_place_problem("pp1.yaml"), plan = temp("pp1.json");
   const htamp::testing::CommandOutcome r = run_htamp("solve " + problem + " --seed 1 --out " + plan);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const std::string& out = r.output;
@@ -30,8 +36,7 @@ TEST(SolveCli, SolvesAndWritesThePlan) {
 
 // The planner's narration and the execution's trace are switched by flags, not the environment.
 TEST(SolveCli, LogAndTraceFlagsPrintOnStderr) {
-  const std::string problem = temp("pp_log.yaml");
-  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
+  const std::string problem = pick_place_problem("pp_log.yaml");
   const htamp::testing::CommandOutcome quiet = run_htamp("solve " + problem + " --seed 1 --execute");
   EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
   EXPECT_EQ(quiet.output.find("trial 1: search"), std::string::npos) << quiet.output;
@@ -45,8 +50,7 @@ TEST(SolveCli, LogAndTraceFlagsPrintOnStderr) {
 // The pick-and-place solve and its execution take far longer than 10 ms: the heartbeat speaks while
 // planning and while executing, and not at all with --heartbeat 0.
 TEST(SolveCli, HeartbeatSaysTheCommandStillWorks) {
-  const std::string problem = temp("pp_heartbeat.yaml");
-  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::script::make_pick_place_scene(1).problem);
+  const std::string problem = pick_place_problem("pp_heartbeat.yaml");
   const htamp::testing::CommandOutcome beating = run_htamp("solve " + problem + " --seed 1 --execute --heartbeat 0.01");
   EXPECT_EQ(beating.exit_code, 0) << beating.output;
   EXPECT_NE(beating.output.find("htamp solve: planning, "), std::string::npos) << beating.output;
