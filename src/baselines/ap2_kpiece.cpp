@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include <ompl/base/Goal.h>
 #include <ompl/base/ProjectionEvaluator.h>
@@ -15,6 +16,9 @@
 
 #include "core/stopwatch.h"
 #include "scene/grasps.h"
+#include "scene/grasp_check.h"
+#include "scene/collision_scene.h"
+#include "geometry/ik.h"
 #include "core/random.h"
 #include "core/seed.h"
 #include "sim/executor.h"
@@ -54,12 +58,21 @@ double angle_between(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 // a scratch simulation for Jacobians and grasp tests, and the work spent.
 class Ap2Search {
  public:
-  Ap2Search(const scene::Problem& problem, const std::string& target, const Ap2Options& options)
+  // A grasp of the target with collision-free arm configurations (against the table and the other arm:
+  // objects may be pushed) at the grasp and its pre-grasp, where the target stands at the start.
+  struct ReachableGrasp {
+    scene::Grasp grasp;
+    geometry::ArmConfig at_pregrasp, at_grasp;
+    int in_the_way = 0;  // other objects standing in the hand's way from pre-grasp to grasp at the start
+  };
+
+  Ap2Search(const scene::Problem& problem, const geometry::RobotModel& robot, const std::string& target,
+            const Ap2Options& options)
       : problem_(problem), options_(options), propagator_(problem, options.propagator),
         scratch_(sim::make_data(propagator_.model())), random_(splitmix64(options.seed ^ 0x5eed)) {
     const scene::MovableObject* t = problem.find_movable(target);
     target_ = t;
-    grasps_ = scene::object_grasps(problem, *t);
+    grasps_ = reachable_grasps(problem, robot, *t, options.propagator.arm, options.seed);
     const mjModel* m = propagator_.model();
     const int body = propagator_.scene().index.movable_body[t - problem.movable.data()];
     target_qpos_ = m->jnt_qposadr[m->body_jntadr[body]];
@@ -68,18 +81,67 @@ class Ap2Search {
     jac_.resize(6 * m->nv);
   }
 
+  // The target's grasps whose grasp and pre-grasp the arm reaches without touching the table or the other
+  // arm, from the target's start pose (the steering's joint-space references).
+  static std::vector<ReachableGrasp> reachable_grasps(const scene::Problem& problem, const geometry::RobotModel& robot,
+                                                      const scene::MovableObject& target, int arm, uint64_t seed) {
+    scene::Problem alone = problem;
+    alone.movable = {target};
+    scene::CollisionScene cs = scene::make_collision_scene(robot, alone);
+    const geometry::Arm a = geometry::arm_of(arm);
+    const geometry::IkSolver ik(robot, a);
+    const std::vector<scene::Grasp> grasps = scene::object_grasps(problem, target);
+    scene::ReachOptions ro;
+    ro.seed = seed;
+    const std::vector<scene::GraspReach> reach = scene::check_grasps(cs, ik, alone.movable[0], grasps, ro);
+    std::vector<ReachableGrasp> out;
+    for (std::size_t i = 0; i < grasps.size(); ++i) {
+      if (!reach[i].collision_free) continue;
+      geometry::IkRequest req;
+      req.target = target.pose * grasps[i].object_T_pregrasp();
+      req.preferred = reach[i].q;
+      req.max_attempts = ro.max_attempts;
+      req.seed = seed + i;
+      req.accept = [&](const geometry::ArmConfig& q) {
+        cs.world.set_arm(a, q, grasps[i].opening);
+        return !cs.world.robot_in_collision(collision::RobotQuery::only_arm(a));
+      };
+      const geometry::IkResult pre = ik.solve(req);
+      if (!pre.ok()) continue;
+      ReachableGrasp r{grasps[i], pre.solutions[0], reach[i].q, 0};
+      // The hand sweeps a box about 72 x 69 mm across its approach axis; an object whose centre lies within
+      // that half-size plus its own radius of the axis, between behind the pre-grasp and the grasp, is in
+      // the way and must be pushed.
+      const Pose grasp = target.pose * grasps[i].object_T_tcp;
+      for (const scene::MovableObject& o : problem.movable) {
+        if (o.name == target.name) continue;
+        const Eigen::Vector3d local = grasp.inverse() * o.pose.translation();
+        const double reach_of = 0.036 + 0.5 * o.size.head<2>().norm();
+        if (std::abs(local.x()) < reach_of && std::abs(local.y()) < reach_of &&
+            local.z() > -(grasps[i].pregrasp_distance + 0.06) && local.z() < 0.03)
+          ++r.in_the_way;
+      }
+      out.push_back(r);
+    }
+    return out;
+  }
+
   MujocoPropagator& propagator() { return propagator_; }
   const Ap2Options& options() const { return options_; }
   Random& random() { return random_; }
   long spent() const { return propagator_.propagations() + test_propagations_; }
   long grasp_tests() const { return grasp_tests_; }
   bool has_grasps() const { return !grasps_.empty(); }
+  int grasp_count() const { return static_cast<int>(grasps_.size()); }
+  const std::vector<ReachableGrasp>& grasps() const { return grasps_; }
 
-  // Where the TCP should go next from a state: the pre-grasp of the nearest grasp, or the grasp itself once
-  // the TCP is in that grasp's approach corridor. `distance` (m, 0.05 m per rad of misalignment) is the
-  // goal distance KPIECE's bias follows.
+  // Where the TCP should go next from a state: the pre-grasp of the nearest grasp, or along that grasp's
+  // approach axis once the TCP is in its corridor (laterally within the fingers' clearance of the axis).
+  // `distance` (m, 0.05 m per rad of misalignment) is the goal distance KPIECE's bias follows.
   struct Aim {
-    Pose tcp = Pose::Identity();
+    Pose tcp = Pose::Identity();    // the waypoint steered to
+    Pose grasp = Pose::Identity();  // the grasp itself
+    const ReachableGrasp* target = nullptr;
     double distance = std::numeric_limits<double>::infinity();
     bool at_grasp = false;
   };
@@ -90,15 +152,20 @@ class Ap2Search {
     object.translation() = Eigen::Vector3d(q[0], q[1], q[2]);
     object.linear() = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
     Aim best;
-    for (const scene::Grasp& g : grasps_) {
+    for (const ReachableGrasp& r : grasps_) {
+      const scene::Grasp& g = r.grasp;
       const Pose grasp = object * g.object_T_tcp;
       const Eigen::Vector3d local = grasp.inverse() * tcp.translation();
       const double angle = angle_between(grasp.linear(), tcp.linear());
-      const bool corridor = local.head<2>().norm() < 0.025 && local.z() > -(g.pregrasp_distance + 0.02) &&
-                            local.z() < 0.01 && angle < 0.5;
+      const double clearance = std::max(0.004, g.opening - 0.5 * g.width);
+      const bool corridor = local.head<2>().norm() < clearance && local.z() > -(g.pregrasp_distance + 0.02) &&
+                            local.z() < 0.01 && angle < 0.35;
       Aim a;
+      a.grasp = grasp;
+      a.target = &r;
       if (corridor) {
-        a.tcp = grasp;
+        // A carrot on the axis 2 cm ahead: the lateral error closes while the TCP advances.
+        a.tcp = grasp * Eigen::Translation3d(0, 0, std::min(0.0, local.z() + 0.02));
         a.at_grasp = true;
         a.distance = (tcp.translation() - grasp.translation()).norm() + 0.05 * angle;
       } else {
@@ -114,15 +181,38 @@ class Ap2Search {
     const Aim a = aim(s);
     if (!a.at_grasp) return false;
     const Pose tcp = tcp_pose(s);
-    return (tcp.translation() - a.tcp.translation()).norm() < options_.grasp_position_tolerance &&
-           angle_between(a.tcp.linear(), tcp.linear()) < options_.grasp_angle_tolerance;
+    return (tcp.translation() - a.grasp.translation()).norm() < options_.grasp_position_tolerance &&
+           angle_between(a.grasp.linear(), tcp.linear()) < options_.grasp_angle_tolerance;
   }
 
   // Joint velocities (rad/s) that move the TCP from the state's pose towards `goal`: damped least squares
   // on MuJoCo's TCP Jacobian, scaled into the speed bounds.
-  std::array<double, 7> steer(const double* s, const Pose& goal) {
-    propagator_.load(s, scratch_.get());
-    return towards(goal, 0.3, 0.15, 0.8);
+  // `duration` (s) is how long the control is held: the error is closed over it, so the steering does not
+  // overshoot a grasp a few millimetres away.
+  // Joint velocities towards the aim, held `duration` s. Far from the pre-grasp: straight in joint space to
+  // its collision-free configuration (Cartesian steering alone drives the forearm into the table). Near
+  // it and along the approach: damped least squares on the TCP error, the arm's redundancy pulled
+  // towards the aim's configuration. The error is taken from the servos' setpoint (the state's knot), not
+  // the lagging arm: a control moves the setpoint, and steering from the arm's pose adds the lag.
+  std::array<double, 7> steer(const double* s, const Aim& aim, double duration) {
+    mjData* d = scratch_.get();
+    propagator_.load(s, d);
+    const sim::ResolvedArm& ra = propagator_.robot().arm[options_.propagator.arm];
+    Eigen::Matrix<double, 7, 1> knot;
+    for (int j = 0; j < 7; ++j) d->qpos[ra.qpos[j]] = knot(j) = s[StateLayout::kKnot + j];
+    mj_kinematics(propagator_.model(), d);
+    mj_comPos(propagator_.model(), d);
+    const double horizon = std::max(duration, 0.3);
+    const geometry::ArmConfig& ref = aim.at_grasp ? aim.target->at_grasp : aim.target->at_pregrasp;
+    const Eigen::Matrix<double, 7, 1> to_ref = (ref - knot) / horizon;
+    const int site = ra.tcp_site;
+    const Eigen::Vector3d p(d->site_xpos + 3 * site);
+    if (!aim.at_grasp && (aim.tcp.translation() - p).norm() > 0.03) {
+      std::array<double, 7> out;
+      for (int j = 0; j < 7; ++j) out[j] = to_ref(j);
+      return out;
+    }
+    return towards(aim.tcp, horizon, 0.15, 0.8, &to_ref);
   }
 
   // The arm configuration `lift_height` above the state's TCP pose (same orientation).
@@ -209,7 +299,8 @@ class Ap2Search {
  private:
   // One damped-least-squares velocity towards `goal` from the scratch data's kinematics: the Cartesian
   // error closed in `horizon` s, capped at `max_linear` m/s and `max_angular` rad/s, joints within bounds.
-  std::array<double, 7> towards(const Pose& goal, double horizon, double max_linear, double max_angular) {
+  std::array<double, 7> towards(const Pose& goal, double horizon, double max_linear, double max_angular,
+                                const Eigen::Matrix<double, 7, 1>* null_space = nullptr) {
     const mjModel* m = propagator_.model();
     mjData* d = scratch_.get();
     const int site = propagator_.robot().arm[options_.propagator.arm].tcp_site;
@@ -227,7 +318,8 @@ class Ap2Search {
     Eigen::Matrix<double, 6, 1> x;
     x << v, w;
     const Eigen::Matrix<double, 6, 6> JJt = J * J.transpose() + 0.05 * 0.05 * Eigen::Matrix<double, 6, 6>::Identity();
-    const Eigen::Matrix<double, 7, 1> dq = J.transpose() * JJt.ldlt().solve(x);
+    Eigen::Matrix<double, 7, 1> dq = J.transpose() * JJt.ldlt().solve(x);
+    if (null_space) dq += *null_space - J.transpose() * JJt.ldlt().solve(J * *null_space);
     std::array<double, 7> out;
     for (int j = 0; j < 7; ++j) out[j] = dq(j);
     return out;
@@ -239,7 +331,7 @@ class Ap2Search {
   sim::DataPtr scratch_;
   Random random_;
   const scene::MovableObject* target_ = nullptr;
-  std::vector<scene::Grasp> grasps_;
+  std::vector<ReachableGrasp> grasps_;
   int target_qpos_ = 0;
   std::vector<int> arm_dofs_;
   std::vector<double> jac_;
@@ -291,16 +383,23 @@ class SteeringControlSampler : public oc::ControlSampler {
   }
   void sample(oc::Control* c, const ob::State* s) override { sampleNext(c, nullptr, s); }
   void sampleNext(oc::Control* c, const oc::Control*) override { sample(c); }
+  // A steering control picks its own duration first and closes the error over it; its noise shrinks with
+  // the distance to the aim (full at 5 cm and beyond), so the last centimetres can be closed.
   void sampleNext(oc::Control* c, const oc::Control*, const ob::State* s) override {
     if (!search_.random().chance(search_.options().steer_fraction)) return sample(c);
-    const double vmax = search_.options().max_joint_speed;
-    std::array<double, 7> dq = search_.steer(values(s), search_.aim(values(s)).tcp);
+    const Ap2Options& o = search_.options();
+    const double vmax = o.max_joint_speed;
+    steps_ = search_.random().integer(o.min_control_steps, o.max_control_steps);
+    const Ap2Search::Aim aim = search_.aim(values(s));
+    std::array<double, 7> dq = search_.steer(values(s), aim, steps_ * search_.propagator().propagation_duration());
     double peak = 0;
     for (double v : dq) peak = std::max(peak, std::abs(v));
     const double scale = peak > vmax ? vmax / peak : 1.0;
-    for (int j = 0; j < 7; ++j) values(c)[j] = std::clamp(scale * dq[j] + 0.15 * vmax * gaussian(), -vmax, vmax);
+    const double noise = o.steer_noise * std::min(vmax, peak);
+    for (int j = 0; j < 7; ++j) values(c)[j] = std::clamp(scale * dq[j] + noise * gaussian(), -vmax, vmax);
   }
   unsigned int sampleStepCount(unsigned int lo, unsigned int hi) override {
+    if (steps_ > 0) return static_cast<unsigned int>(std::exchange(steps_, 0));
     return static_cast<unsigned int>(search_.random().integer(static_cast<int>(lo), static_cast<int>(hi)));
   }
 
@@ -310,6 +409,7 @@ class SteeringControlSampler : public oc::ControlSampler {
     return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * M_PI * v);
   }
   Ap2Search& search_;
+  int steps_ = 0;  // the duration the last steering control chose, handed to sampleStepCount
 };
 
 // The goal: near a grasp of the target, and closing and lifting from there holds it in physics.
@@ -357,7 +457,7 @@ std::string grasp_target(const scene::Problem& problem, std::string& why) {
   return problem.goal[0].args.at(1);
 }
 
-Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in) {
+Ap2Result solve_ap2(const scene::Problem& problem, const geometry::RobotModel& robot, const Ap2Options& options_in) {
   const Stopwatch watch;
   Ap2Result result;
   const std::string target = grasp_target(problem, result.message);
@@ -374,14 +474,19 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
   options.propagator.arm = arm;
   result.arm = arm;
 
-  Ap2Search search(problem, target, options);
+  Ap2Search search(problem, robot, target, options);
+  result.reachable_grasps = search.grasp_count();
+  result.least_in_the_way = -1;
+  for (const auto& g : search.grasps())
+    if (result.least_in_the_way < 0 || g.in_the_way < result.least_in_the_way) result.least_in_the_way = g.in_the_way;
   if (!search.has_grasps()) {
     result.status = Ap2Result::Status::NoPlan;
-    result.message = "the target has no grasp the gripper can make";
+    result.message = "the target has no grasp the arm reaches (grasp and pre-grasp, against the table and the other arm)";
     return result;
   }
   MujocoPropagator& prop = search.propagator();
   const int dim = prop.layout().size();
+
   auto space = std::make_shared<ob::RealVectorStateSpace>(dim);
   space->setBounds(-1e9, 1e9);  // a state is a simulation: validity, not bounds, says what is allowed
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 7);
@@ -427,6 +532,7 @@ Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options_in)
   result.tree_motions = static_cast<long>(data.numVertices());
   result.grasp_tests = search.grasp_tests();
   result.best_goal_distance = goal->best();
+  result.violations = prop.violations();
   const long tree_propagations = prop.propagations();
 
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {

@@ -8,12 +8,14 @@
 // applicable. Deterministic in the seed; the budget counts propagations (docs/baselines.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "baselines/mujoco_propagator.h"
 #include "baselines/planner.h"
+#include "geometry/robot_model.h"
 #include "scene/problem.h"
 #include "plan/plan.h"
 #include "sim/verdict.h"
@@ -28,8 +30,10 @@ struct Ap2Options {
   double max_joint_speed = 0.8;     // rad/s, the controls' bounds
   int min_control_steps = 1, max_control_steps = 4;  // a control is held this many propagation steps
   double steer_fraction = 0.5;      // share of controls that steer towards the target's grasp (else uniform)
+  double steer_noise = 0.1;         // Gaussian noise on a steering control, per joint, times its largest speed
   double goal_bias = 0.2;           // KPIECE: share of expansions from the states closest to the goal
-  double cell_size = 0.03;          // m, KPIECE's grid over the TCP position
+  double cell_size = 0.005;         // m, KPIECE's grid over the TCP position (finer than the fingers' clearance:
+                                    // KPIECE keeps few motions that stay within a covered cell)
   double grasp_position_tolerance = 0.01;  // m, TCP to the grasp before the fingers close
   double grasp_angle_tolerance = 0.25;     // rad
   double lift_height = 0.06;        // m, lifted after closing
@@ -51,6 +55,9 @@ struct Ap2Result {
   double propagations_per_second = 0;
   double reach_time = 0;            // s of simulated motion to the grasp
   double best_goal_distance = 0;    // m (0.05 m per rad), least over the tree: how close the search came
+  std::array<long, kViolationKinds> violations{};  // tree propagations that ended invalid, by cause
+  int reachable_grasps = 0;         // the target's grasps the arm reaches at the start (steering references)
+  int least_in_the_way = -1;        // over those grasps: fewest other objects in the hand's way to it (-1: none)
 };
 
 // Ap2's verdict thresholds: displaced objects are the method (it pushes), falling off and tipping are not.
@@ -59,6 +66,6 @@ sim::VerdictThresholds ap2_thresholds();
 // The target of a "grasp the target" problem, or "" when Ap2 does not apply (the reason in `why`).
 std::string grasp_target(const scene::Problem& problem, std::string& why);
 
-Ap2Result solve_ap2(const scene::Problem& problem, const Ap2Options& options);
+Ap2Result solve_ap2(const scene::Problem& problem, const geometry::RobotModel& robot, const Ap2Options& options);
 
 }  // namespace htamp::baselines

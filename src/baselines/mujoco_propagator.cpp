@@ -69,7 +69,7 @@ std::vector<double> MujocoPropagator::start_state() {
   std::vector<double> knot(7);
   const sim::ResolvedArm& ra = robot_.arm[options_.arm];
   for (int j = 0; j < 7; ++j) knot[j] = d->ctrl[ra.actuator[j]];
-  store(d, 0, knot.data(), !violates(d), state.data());
+  store(d, 0, knot.data(), violates(d) == Violation::None, state.data());
   return state;
 }
 
@@ -103,23 +103,35 @@ void MujocoPropagator::store(const mjData* d, long steps, const double* knot, bo
   std::copy(d->ctrl, d->ctrl + l.nu, s + l.ctrl());
 }
 
-bool MujocoPropagator::violates(const mjData* d) const {
+const char* violation_name(Violation v) {
+  switch (v) {
+    case Violation::None: return "none";
+    case Violation::JointLimit: return "joint limit";
+    case Violation::OtherArm: return "other arm";
+    case Violation::Table: return "table";
+    case Violation::FellOff: return "fell off";
+    case Violation::Tipped: return "tipped";
+  }
+  return "?";
+}
+
+Violation MujocoPropagator::violates(const mjData* d) const {
   const mjModel* m = scene_.model.get();
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     if (c.dist >= 0) continue;
     const int a1 = robot_geom_arm_[c.geom1], a2 = robot_geom_arm_[c.geom2];
-    if (a1 >= 0 && a2 >= 0 && a1 != a2) return true;              // the arms touch
-    if ((a1 >= 0 && is_table_geom_[c.geom2]) || (a2 >= 0 && is_table_geom_[c.geom1])) return true;
+    if (a1 >= 0 && a2 >= 0 && a1 != a2) return Violation::OtherArm;
+    if ((a1 >= 0 && is_table_geom_[c.geom2]) || (a2 >= 0 && is_table_geom_[c.geom1])) return Violation::Table;
   }
   const double cos_tipped = std::cos(options_.tipped_deg * M_PI / 180.0);
   for (int body : scene_.index.movable_body) {
     const mjtNum* q = d->qpos + m->jnt_qposadr[m->body_jntadr[body]];  // position (3), quaternion (4)
-    if (q[2] < problem_.table.top_z) return true;                   // fell off the table
+    if (q[2] < problem_.table.top_z) return Violation::FellOff;
     const double up = 1.0 - 2.0 * (q[4] * q[4] + q[5] * q[5]);       // z of the object's z axis
-    if (up < cos_tipped) return true;
+    if (up < cos_tipped) return Violation::Tipped;
   }
-  return false;
+  return Violation::None;
 }
 
 void MujocoPropagator::propagate(const double* from, const double* qdot, double* to) {
@@ -133,12 +145,13 @@ void MujocoPropagator::propagate(const double* from, const double* qdot, double*
   const long k1 = k0 + options_.physics_steps_per_propagation;
   const double t0 = knot_time(k0), t1 = knot_time(k1), h = t1 - t0;
   double p0[7], p1[7];
-  bool valid = true;
+  Violation why = Violation::None;
   for (int j = 0; j < 7; ++j) {
     p0[j] = from[StateLayout::kKnot + j];
     p1[j] = p0[j] + qdot[j] * h;
     const int jnt = ra.joint[j];
-    if (m->jnt_limited[jnt] && (p1[j] < m->jnt_range[2 * jnt] || p1[j] > m->jnt_range[2 * jnt + 1])) valid = false;
+    if (m->jnt_limited[jnt] && (p1[j] < m->jnt_range[2 * jnt] || p1[j] > m->jnt_range[2 * jnt + 1]))
+      why = Violation::JointLimit;
   }
   // The executor's piecewise-linear sampling (sim/trajectory_sampler.cpp) and physics step
   // (sim/executor.cpp), operation for operation, so a replayed plan matches to the bit.
@@ -159,9 +172,10 @@ void MujocoPropagator::propagate(const double* from, const double* qdot, double*
     }
     for (int j = 0; j < 7; ++j) d->ctrl[ra.actuator[j]] = setpoint[j];
     mj_step2(m, d);
-    if (valid && violates(d)) valid = false;
+    if (why == Violation::None) why = violates(d);
   }
   ++propagations_;
+  if (why != Violation::None) ++violations_[static_cast<int>(why)];
   // The TCP of the new positions, computed on a copy: mj_kinematics normalizes quaternions in qpos, which
   // would make the stored state differ from the uninterrupted rollout in the last bits.
   mjData* k = kinematics_.get();
@@ -170,7 +184,7 @@ void MujocoPropagator::propagate(const double* from, const double* qdot, double*
   const int site = ra.tcp_site;
   std::copy(k->site_xpos + 3 * site, k->site_xpos + 3 * site + 3, d->site_xpos + 3 * site);
   std::copy(k->site_xmat + 9 * site, k->site_xmat + 9 * site + 9, d->site_xmat + 9 * site);
-  store(d, k1, p1, valid, to);
+  store(d, k1, p1, why == Violation::None, to);
 }
 
 plan::PlanStep knots_to_trajectory(const MujocoPropagator& propagator, const std::vector<const double*>& states) {

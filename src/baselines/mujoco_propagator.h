@@ -44,6 +44,11 @@ struct StateLayout {
   int size() const { return ctrl() + nu; }
 };
 
+// Why a propagation made an invalid state (its first violation).
+enum class Violation { None, JointLimit, OtherArm, Table, FellOff, Tipped };
+constexpr int kViolationKinds = 6;
+const char* violation_name(Violation v);
+
 class MujocoPropagator {
  public:
   // Builds the problem's MuJoCo scene (throws htamp::InputError for a bad scene).
@@ -65,6 +70,8 @@ class MujocoPropagator {
   // One propagation step from `from` with arm joint velocities `qdot` (7, rad/s) into `to` (may alias).
   void propagate(const double* from, const double* qdot, double* to);
   long propagations() const { return propagations_; }
+  // Propagations that ended invalid, by their first violation (indexed by Violation).
+  const std::array<long, kViolationKinds>& violations() const { return violations_; }
 
   // Loads a state into d (positions, velocities, warm start, setpoints) and computes its kinematics.
   void load(const double* state, mjData* d) const;
@@ -75,7 +82,7 @@ class MujocoPropagator {
  private:
   void restore(const double* state, mjData* d) const;  // the stored fields only
   void store(const mjData* d, long steps, const double* knot, bool valid, double* state) const;
-  bool violates(const mjData* d) const;  // robot on the table or the other arm, an object fell or tipped
+  Violation violates(const mjData* d) const;  // robot on the table or the other arm, an object fell or tipped
 
   scene::Problem problem_;
   PropagatorOptions options_;
@@ -89,6 +96,7 @@ class MujocoPropagator {
   std::vector<char> is_table_geom_;
   std::vector<double> qvel_ref_;
   long propagations_ = 0;
+  std::array<long, kViolationKinds> violations_{};
 };
 
 // The planning arm's setpoint knots of consecutive states as one trajectory step of a hybrid plan.

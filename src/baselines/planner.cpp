@@ -107,14 +107,15 @@ class Ap1Adapter : public Planner {
 
 class Ap2Adapter : public Planner {
  public:
-  explicit Ap2Adapter(const PlannerSettings& s) : settings_(s) {}
+  explicit Ap2Adapter(const PlannerSettings& s)
+      : settings_(s), robot_(geometry::RobotModel::from_urdf_file(geometry::default_urdf_path())) {}
   const char* name() const override { return "ap2"; }
   PlannerOutcome solve(const scene::Problem& problem) override {
     Ap2Options o;
     o.seed = settings_.seed;
     o.timeout = settings_.timeout;
     o.max_propagations = settings_.propagations;
-    const Ap2Result r = solve_ap2(problem, o);
+    const Ap2Result r = solve_ap2(problem, robot_, o);
     PlannerOutcome out;
     out.status = r.status;
     out.message = r.message;
@@ -126,14 +127,22 @@ class Ap2Adapter : public Planner {
     out.thresholds = ap2_thresholds();
     char line[320];
     std::snprintf(line, sizeof(line),
-                  "ap2: %ld propagations (%.0f per second), %ld grasp tests, %ld tree motions, closest %.3f m",
-                  r.propagations, r.propagations_per_second, r.grasp_tests, r.tree_motions, r.best_goal_distance);
+                  "ap2: %ld propagations (%.0f per second), %ld grasp tests, %ld tree motions, closest %.3f m, "
+                  "%d reachable grasps (fewest objects in the hand's way: %d)",
+                  r.propagations, r.propagations_per_second, r.grasp_tests, r.tree_motions, r.best_goal_distance,
+                  r.reachable_grasps, r.least_in_the_way);
     out.details = line;
+    std::string invalid;
+    for (int v = 1; v < kViolationKinds; ++v)
+      invalid += (v > 1 ? ", " : "") + std::string(violation_name(static_cast<Violation>(v))) + " " +
+                 std::to_string(r.violations[v]);
+    out.details += "\nap2: invalid propagations by first violation: " + invalid;
     return out;
   }
 
  private:
   PlannerSettings settings_;
+  geometry::RobotModel robot_;
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "baselines/ap2_kpiece.h"
 #include "clutter_problem.h"
+#include "../yumi_model.h"
 #include "scene/problem_yaml.h"
 #include "plan/plan_json.h"
 #include "sim/plan_runner.h"
@@ -17,8 +18,8 @@ TEST(Ap2, SameSeedSamePlan) {
   Ap2Options o;
   o.seed = 7;
   o.max_propagations = 150;
-  const Ap2Result a = solve_ap2(problem, o);
-  const Ap2Result b = solve_ap2(problem, o);
+  const Ap2Result a = solve_ap2(problem, testing::yumi(), o);
+  const Ap2Result b = solve_ap2(problem, testing::yumi(), o);
   EXPECT_EQ(a.status, b.status);
   EXPECT_EQ(a.propagations, b.propagations);
   EXPECT_EQ(a.tree_motions, b.tree_motions);
@@ -27,7 +28,7 @@ TEST(Ap2, SameSeedSamePlan) {
   EXPECT_GT(a.tree_motions, 10);
   // Another seed grows another tree.
   o.seed = 8;
-  const Ap2Result c = solve_ap2(problem, o);
+  const Ap2Result c = solve_ap2(problem, testing::yumi(), o);
   EXPECT_NE(a.best_goal_distance, c.best_goal_distance);
 }
 
@@ -35,15 +36,37 @@ TEST(Ap2, BudgetCountsPropagationsNotSeconds) {
   const scene::Problem problem = clutter(15, 2);
   Ap2Options o;
   o.max_propagations = 80;
-  const Ap2Result r = solve_ap2(problem, o);
+  const Ap2Result r = solve_ap2(problem, testing::yumi(), o);
   EXPECT_GE(r.propagations, 80);
   EXPECT_LE(r.propagations, 80 + o.max_control_steps);
   EXPECT_NE(r.status, Ap2Result::Status::Timeout);
 }
 
+// With nothing to push, the steering (joint space to a pre-grasp the arm reaches, then along the approach)
+// brings the hand to a grasp and the plan holds when replayed in a fresh simulation.
+TEST(Ap2, GraspsAFreeStandingTargetAndThePlanHoldsInPhysics) {
+  scene::Problem problem = clutter(15, 1);
+  std::string why;
+  const std::string target = grasp_target(problem, why);
+  ASSERT_FALSE(target.empty()) << why;
+  problem.movable = {*problem.find_movable(target)};
+  Ap2Options o;
+  o.max_propagations = 3000;
+  const Ap2Result r = solve_ap2(problem, testing::yumi(), o);
+  ASSERT_EQ(r.status, Ap2Result::Status::Solved) << r.message << " (closest " << r.best_goal_distance << " m)";
+  EXPECT_GT(r.reachable_grasps, 0);
+  EXPECT_EQ(r.least_in_the_way, 0);
+  EXPECT_GE(r.grasp_tests, 1);
+  sim::RunOptions ro;
+  ro.thresholds = ap2_thresholds();
+  sim::PlanRunner runner(problem, ro);
+  const sim::Verdict v = runner.run(r.hybrid, "ap2 replay");
+  EXPECT_TRUE(v.success()) << sim::verdict_to_json(v);
+}
+
 TEST(Ap2, TrayShelfIsNotApplicable) {
   const scene::Problem problem = scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml");
-  const Ap2Result r = solve_ap2(problem, {});
+  const Ap2Result r = solve_ap2(problem, testing::yumi(), {});
   EXPECT_EQ(r.status, Ap2Result::Status::NotApplicable);
   EXPECT_FALSE(r.message.empty());
 }
