@@ -70,6 +70,15 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
       g.successes += r->success;
       g.monitored += r->monitored_physics != "not-run";
       g.monitored_successes += r->monitored_success;
+      g.mean_motion_calls += r->motion_calls;
+      g.mean_trials += r->trials;
+      g.mean_learned_facts += r->learned_facts;
+      if (r->planner == "solved" && r->objects_moved >= 0) {
+        ++g.moved_recorded;
+        g.mean_objects_moved += r->objects_moved;
+      }
+      if (r->planner == "error") continue;  // refused before planning: no planning time
+      ++g.timed;
       totals.push_back(r->t_total);
       g.mean_total += r->t_total;
       g.mean_task += r->t_task;
@@ -86,16 +95,18 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
         if (!fresh && it->second != r->plan_hash) g.deterministic = false;
       }
     }
-    const double n = g.runs;
-    g.success_rate = g.successes / n;
+    g.success_rate = static_cast<double>(g.successes) / g.runs;
+    const double n = std::max(1, g.timed);
     for (double* m : {&g.mean_total, &g.mean_task, &g.mean_reasoning, &g.mean_motion, &g.mean_reachability,
                       &g.mean_spatial, &g.mean_manipulation})
       *m /= n;
+    for (double* m : {&g.mean_motion_calls, &g.mean_trials, &g.mean_learned_facts}) *m /= g.runs;
+    if (g.moved_recorded > 0) g.mean_objects_moved /= g.moved_recorded;
     g.median_total = median(totals);
     g.q1_total = quantile(totals, 0.25);
     g.q3_total = quantile(totals, 0.75);
     std::tie(g.wilson_low, g.wilson_high) = wilson_interval(g.successes, g.runs);
-    g.max_total = *std::max_element(totals.begin(), totals.end());
+    g.max_total = totals.empty() ? 0.0 : *std::max_element(totals.begin(), totals.end());
     g.median_plan_length = median(lengths);
   }
   return out;
@@ -111,7 +122,8 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
      << "Success = the plan, run in MuJoCo, leaves every goal literal true and no collateral damage (the\n"
      << "physics verdict, src/sim/verdict.h); a group whose runs were not executed counts the planner's answer\n"
      << "and says so. Times are wall-clock seconds of planning per run, from the clock, on this machine (one\n"
-     << "core per run); failed runs count with the time they took. Paper: Akbari, Lagriffoul and Rosell 2019,\n"
+     << "core per run); failed runs count with the time they took, runs refused before planning (status\n"
+     << "error, e.g. a scene without a witness) count as failures but have no time. Paper: Akbari, Lagriffoul and Rosell 2019,\n"
      << "Tables 1 and 2 (Intel i7-4790U at 4.0 GHz; Ap1 = Srivastava et al. 2014, Ap2 = Muhayyuddin et al. 2018).\n\n";
 
   bool any_clutter = false;
@@ -151,6 +163,20 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
          << " | " << fmt("%.2f", p->reachability) << " + " << fmt("%.2f", p->spatial) << " + "
          << fmt("%.2f", p->manipulation) << " = " << fmt("%.2f", p->reachability + p->spatial + p->manipulation)
          << " | " << t("%.3f", g.mean_motion) << " | " << fmt("%.2f", p->motion) << " |\n";
+    }
+    md << "\n## Counters (mean per run)\n\n"
+       << "Motion-planner calls are RRT-Connect queries (Ap2: its one kinodynamic query); trials are HTAMP's\n"
+       << "restarts and Ap1's task plans; objects moved is over the solved runs (Ap2: the target and the\n"
+       << "objects it pushed more than 2 cm), n/a where the runs file does not record it.\n\n"
+       << "| problem | runs | motion-planner calls | trials | learned facts | objects moved (solved runs) |\n"
+       << "|---|---|---|---|---|---|\n";
+    for (const GroupSummary& g : groups) {
+      if (!paper_clutter_row(g.objects)) continue;
+      md << "| " << g.label << " | " << g.runs << " | " << fmt("%.1f", g.mean_motion_calls) << " | "
+         << fmt("%.1f", g.mean_trials) << " | " << fmt("%.0f", g.mean_learned_facts) << " | "
+         << (g.moved_recorded > 0 ? fmt("%.1f", g.mean_objects_moved) + " (" + std::to_string(g.moved_recorded) + ")"
+                                  : std::string("n/a"))
+         << " |\n";
     }
     md << "\n";
   }
@@ -207,7 +233,7 @@ std::string summary_json(const std::vector<RunRecord>& runs, const std::string& 
   for (const GroupSummary& g : summarize(runs)) {
     std::vector<double> totals;
     for (const RunRecord& r : runs)
-      if (group_key(r) == g.label) totals.push_back(r.t_total);
+      if (group_key(r) == g.label && r.planner != "error") totals.push_back(r.t_total);
     nlohmann::json j{{"label", g.label},          {"objects", g.objects},         {"runs", g.runs},
                      {"planned", g.planned},      {"successes", g.successes},     {"success_rate", g.success_rate},
                      {"wilson_low", g.wilson_low}, {"wilson_high", g.wilson_high}, {"median_total", g.median_total},

@@ -22,13 +22,18 @@ struct GroupSummary {
   int monitored = 0;            // runs also executed with execution monitoring
   int monitored_successes = 0;  // ... where that run succeeded
   double success_rate = 0;      // successes / runs
-  // Planning time over all runs (a failed run counts with the time it took), s.
+  // Planning time over the runs that planned (a failed run counts with the time it took; a run refused
+  // before planning, status "error", has no planning time and is left out), s.
   double mean_total = 0, median_total = 0, max_total = 0;
   double q1_total = 0, q3_total = 0;  // quartiles
   double wilson_low = 0, wilson_high = 0;  // 95 % Wilson score interval of the success rate
   double mean_task = 0, mean_reasoning = 0, mean_motion = 0;
   double mean_reachability = 0, mean_spatial = 0, mean_manipulation = 0;
   double median_plan_length = 0;
+  int timed = 0;                // runs that planned (not refused before planning): the times are over these
+  double mean_motion_calls = 0, mean_trials = 0, mean_learned_facts = 0;  // over all runs
+  int moved_recorded = 0;       // solved runs whose objects_moved was recorded
+  double mean_objects_moved = 0;  // over those
   bool deterministic = true;    // runs with the same scene and planner seed have the same plan hash
   int repeated_pairs = 0;       // solved runs whose (scene, planner seed) was solved before in the group
 };

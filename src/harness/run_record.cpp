@@ -51,6 +51,7 @@ const std::vector<RunField>& run_fields() {
       {"planner_name", &R::planner_name, false},
       {"monitored_physics", &R::monitored_physics, false},
       {"monitored_success", &R::monitored_success, false},
+      {"objects_moved", &R::objects_moved, false},
   };
   return fields;
 }

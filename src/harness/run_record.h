@@ -39,6 +39,7 @@ struct RunRecord {
   long motion_calls = 0;         // motion-planner (RRT-Connect) queries, cached answers not counted
   long learned_facts = 0;        // facts the geometric heuristic learned (isCrit + UnReach + Infeas)
   std::string planner_name = "htamp";  // which planner ran: "htamp", "ap1", "ap2" (baselines/planner.h)
+  int objects_moved = -1;        // objects the plan moves (Ap2: the target and those it pushed); -1: not recorded
 
   std::string verdict_json;      // the physics verdict in full (runs.jsonl only; "" when not executed)
   // The same plan run again with execution monitoring (the experiment's `monitor` key): "success",

@@ -198,6 +198,7 @@ RunRecord run_one(const Experiment& e, const RunSpec& spec, const geometry::Robo
     r.evaluated = std::max(0L, result.counters.heuristic_evaluations);
     r.motion_calls = std::max(0L, result.counters.motion_planner_calls);
     r.learned_facts = std::max(0L, result.counters.learned_facts);
+    r.objects_moved = result.status == baselines::PlannerOutcome::Status::Solved ? result.counters.objects_moved : 0;
     r.t_total = result.times.total;
     r.t_grounding = result.times.grounding;
     r.t_task = result.times.task - result.times.grounding;

@@ -46,6 +46,7 @@ TEST(RunCsv, RoundTripKeepsEveryFieldEvenQuotedText) {
   r.message = "(on-region red goal): \"moved\", 3 cm";
   r.t_spatial = 0.125;
   r.sim_time = 12.5;
+  r.objects_moved = 7;
   std::string path = temp_path("roundtrip.csv");
   {
     std::ofstream out(path);
@@ -62,6 +63,8 @@ TEST(RunCsv, RoundTripKeepsEveryFieldEvenQuotedText) {
   EXPECT_DOUBLE_EQ(back[0].t_total, 0.25);
   EXPECT_DOUBLE_EQ(back[0].t_spatial, 0.125);
   EXPECT_DOUBLE_EQ(back[0].sim_time, 12.5);
+  EXPECT_EQ(back[0].objects_moved, 7);
+  EXPECT_EQ(back[1].objects_moved, -1);
   EXPECT_TRUE(back[1].success);
   std::remove(path.c_str());
 }
@@ -129,6 +132,46 @@ TEST(Report, SummaryCountsSuccessesAndTimes) {
   EXPECT_NEAR(s[0].mean_reasoning, 0.25, 1e-12);
   EXPECT_TRUE(s[0].deterministic);
   EXPECT_EQ(s[1].objects, 40);
+}
+
+// A run refused before planning (a scene without a witness: status "error", no planning time) is a failure
+// in the success rate but stays out of the time statistics, where its 0 s would pull the median down.
+TEST(Report, RunsRefusedBeforePlanningHaveNoTime) {
+  std::vector<RunRecord> runs = {run("clutter-40", 40, 1, 1, true, 20.0), run("clutter-40", 40, 2, 1, false, 0.0),
+                                 run("clutter-40", 40, 3, 1, true, 30.0)};
+  runs[1].planner = "error";
+  const GroupSummary g = summarize(runs)[0];
+  EXPECT_EQ(g.runs, 3);
+  EXPECT_EQ(g.timed, 2);
+  EXPECT_NEAR(g.success_rate, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(g.median_total, 25.0, 1e-12);
+  EXPECT_NEAR(g.mean_total, 25.0, 1e-12);
+  EXPECT_NEAR(g.mean_reasoning, 12.5, 1e-12);
+}
+
+// The counters per planner: means over all runs, objects moved over the solved runs that recorded it
+// (runs files written before the column read as "not recorded").
+TEST(Report, CountersStandPerPlanner) {
+  RunRecord a = run("clutter-15", 15, 1, 1, true, 1.0), b = run("clutter-15", 15, 2, 1, true, 1.0);
+  a.motion_calls = 10;
+  b.motion_calls = 30;
+  a.trials = 1;
+  b.trials = 3;
+  a.objects_moved = 4;
+  b.objects_moved = 6;
+  RunRecord old = run("clutter-15", 15, 1, 1, true, 5.0);
+  old.planner_name = "ap1";
+  old.motion_calls = 80;
+  const std::vector<GroupSummary> g = summarize({a, b, old});
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_NEAR(g[0].mean_motion_calls, 20.0, 1e-12);
+  EXPECT_NEAR(g[0].mean_trials, 2.0, 1e-12);
+  EXPECT_EQ(g[0].moved_recorded, 2);
+  EXPECT_NEAR(g[0].mean_objects_moved, 5.0, 1e-12);
+  EXPECT_EQ(g[1].moved_recorded, 0);
+  const std::string md = markdown_report({a, b, old}, "sweep");
+  EXPECT_NE(md.find("| clutter-15 | 2 | 20.0 | 2.0 | 0 | 5.0 (2) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| clutter-15 (ap1) | 1 | 80.0 | 0.0 | 0 | n/a |"), std::string::npos) << md;
 }
 
 TEST(Report, RepeatedSeedWithAnotherPlanIsFlagged) {
