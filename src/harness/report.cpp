@@ -122,9 +122,10 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
      << "Success = the plan, run in MuJoCo, leaves every goal literal true and no collateral damage (the\n"
      << "physics verdict, src/sim/verdict.h); a group whose runs were not executed counts the planner's answer\n"
      << "and says so. Times are wall-clock seconds of planning per run, from the clock, on this machine (one\n"
-     << "core per run); failed runs count with the time they took, runs refused before planning (status\n"
-     << "error, e.g. a scene without a witness) count as failures but have no time. Paper: Akbari, Lagriffoul and Rosell 2019,\n"
-     << "Tables 1 and 2 (Intel i7-4790U at 4.0 GHz; Ap1 = Srivastava et al. 2014, Ap2 = Muhayyuddin et al. 2018).\n\n";
+     << "core per run); failed runs count with the time they took; runs refused before planning (status error,\n"
+     << "e.g. a scene without a witness) count as failures without a time. Paper: Akbari, Lagriffoul and\n"
+     << "Rosell 2019, Tables 1 and 2 (Intel i7-4790U at 4.0 GHz; Ap1 = Srivastava et al. 2014, Ap2 =\n"
+     << "Muhayyuddin et al. 2018).\n\n";
 
   bool any_clutter = false;
   for (const GroupSummary& g : groups) any_clutter = any_clutter || paper_clutter_row(g.objects).has_value();
