@@ -43,6 +43,7 @@ nlohmann::json witness_summary(const tamp::WitnessedClutter& w, double seconds) 
   }
   return {{"problem", w.scene.problem.name},
           {"variant", w.variant},
+          {"search", w.search},
           {"rejected", w.rejected},
           {"ring", w.scene.ring.size()},
           {"removals", removals},

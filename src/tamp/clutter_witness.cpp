@@ -347,28 +347,39 @@ ClutterWitness build_clutter_witness(const scene::ClutterScene& scene, const geo
   return builder.run();
 }
 
+WitnessOptions closer_places(WitnessOptions base) {
+  base.keep_out_radius *= 0.5;
+  base.keep_out_corridor *= 0.5;
+  return base;
+}
+
 WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, const geometry::RobotModel& robot,
                                             const WitnessedClutterOptions& options) {
   WitnessedClutter out;
-  for (int v = 0; v < options.max_variants; ++v) {
-    scene::ClutterParams p = params;
-    p.variant = params.variant + static_cast<uint64_t>(v);
-    scene::ClutterScene s = scene::generate_clutter(p);
-    ClutterWitness w = build_clutter_witness(s, robot, options.witness);
-    std::string why = w.ok ? "" : w.failure;
-    if (w.ok && options.judge) why = options.judge(s.problem, w.plan);
-    if (why.empty()) {
-      out.scene = std::move(s);
-      out.witness = std::move(w);
-      out.variant = p.variant;
-      return out;
+  for (std::size_t search = 0; search < options.searches.size(); ++search) {
+    for (int v = 0; v < options.max_variants; ++v) {
+      scene::ClutterParams p = params;
+      p.variant = params.variant + static_cast<uint64_t>(v);
+      scene::ClutterScene s = scene::generate_clutter(p);
+      ClutterWitness w = build_clutter_witness(s, robot, options.searches[search]);
+      std::string why = w.ok ? "" : w.failure;
+      if (w.ok && options.judge) why = options.judge(s.problem, w.plan);
+      if (why.empty()) {
+        out.scene = std::move(s);
+        out.witness = std::move(w);
+        out.variant = p.variant;
+        out.search = static_cast<int>(search);
+        return out;
+      }
+      out.rejected.push_back((search > 0 ? "search " + std::to_string(search) + ", " : std::string()) + "variant " +
+                             std::to_string(p.variant) + ": " + why);
     }
-    out.rejected.push_back("variant " + std::to_string(p.variant) + ": " + why);
   }
   std::string why;
   for (const std::string& r : out.rejected) why += "\n  " + r;
   throw InputError("clutter: none of " + std::to_string(options.max_variants) + " scenes for N = " +
-                   std::to_string(params.objects) + ", seed " + std::to_string(params.seed) + " has a witness:" + why);
+                   std::to_string(params.objects) + ", seed " + std::to_string(params.seed) + " has a witness (" +
+                   std::to_string(options.searches.size()) + " searches):" + why);
 }
 
 }  // namespace htamp::tamp

@@ -75,9 +75,17 @@ ClutterWitness build_clutter_witness(const scene::ClutterScene& scene, const geo
 // accept, else why not.
 using WitnessJudge = std::function<std::string(const scene::Problem&, const plan::HybridPlan&)>;
 
+// The witness search with places allowed closer to the target: the keep-out discs around it and along its
+// corridor halved. The keep-out only saves room for the hands that come later, and every later removal and
+// the target's pick are checked in 3D anyway, so a witness found this way is as sound; on the densest tables
+// (N = 35-40) the default keep-out covers most of an arm's side of the table and no place is left.
+WitnessOptions closer_places(WitnessOptions base);
+
 struct WitnessedClutterOptions {
-  WitnessOptions witness;
-  int max_variants = 24;  // scenes tried per (N, seed) before generation fails
+  // The witness searches in order, each over all max_variants scenes before the next: a scene the first
+  // search witnesses is never replaced by a later search's.
+  std::vector<WitnessOptions> searches{WitnessOptions{}, closer_places(WitnessOptions{})};
+  int max_variants = 24;  // scenes tried per (N, seed) and search before generation fails
   WitnessJudge judge;     // optional; the benchmark's judges in MuJoCo (harness/witnessed_clutter.h)
 };
 
@@ -85,11 +93,12 @@ struct WitnessedClutter {
   scene::ClutterScene scene;
   ClutterWitness witness;
   uint64_t variant = 0;                // the seed's scene that has the witness (0: the first)
-  std::vector<std::string> rejected;   // per earlier variant: why it had no witness
+  int search = 0;                      // the WitnessedClutterOptions::searches entry that found it
+  std::vector<std::string> rejected;   // per earlier (search, variant): why it had no witness
 };
 
-// The seed's first scene that has a witness (and that the judge accepts). Deterministic in (N, seed).
-// Throws InputError when none of max_variants has one.
+// The seed's first scene that has a witness (and that the judge accepts), by the first search that finds
+// one. Deterministic in (N, seed). Throws InputError when no search finds one in max_variants scenes.
 WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, const geometry::RobotModel& robot,
                                             const WitnessedClutterOptions& options);
 

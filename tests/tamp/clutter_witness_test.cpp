@@ -63,6 +63,32 @@ TEST(ClutterWitness, SameSeedSameSceneAndWitness) {
   EXPECT_EQ(plan::plan_to_json(a.witness.plan), plan::plan_to_json(b.witness.plan));
 }
 
+// The searches are tried in order, each over every variant: a later search only where the earlier found
+// nothing. The one with closer places differs from the default by its keep-out alone.
+TEST(ClutterWitness, ALaterSearchOnlyWhereTheEarlierFoundNone) {
+  const WitnessOptions base, closer = closer_places(base);
+  EXPECT_DOUBLE_EQ(closer.keep_out_radius, 0.5 * base.keep_out_radius);
+  EXPECT_DOUBLE_EQ(closer.keep_out_corridor, 0.5 * base.keep_out_corridor);
+  EXPECT_DOUBLE_EQ(closer.place_gap, base.place_gap);
+  EXPECT_EQ(closer.place_attempts, base.place_attempts);
+  const WitnessedClutter first = witnessed(15, 4);
+  EXPECT_EQ(first.search, 0);
+  scene::ClutterParams p;
+  p.objects = 15;
+  p.seed = 4;
+  WitnessedClutterOptions o = harness::witnessed_clutter_options();
+  WitnessOptions none = base;
+  none.place_attempts = 0;  // no place for any blocker: no witness in any scene with a ring
+  o.searches = {none, base};
+  o.max_variants = static_cast<int>(first.variant) + 1;
+  const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), o);
+  EXPECT_EQ(w.search, 1);
+  EXPECT_EQ(w.variant, first.variant);
+  EXPECT_EQ(w.rejected.size(), first.rejected.size() + o.max_variants);
+  EXPECT_EQ(scene::write_problem_yaml(w.scene.problem), scene::write_problem_yaml(first.scene.problem));
+  EXPECT_EQ(plan::plan_to_json(w.witness.plan), plan::plan_to_json(first.witness.plan));
+}
+
 // A scene whose only witness the judge refuses is replaced by the seed's next variant; the reasons are kept.
 TEST(ClutterWitness, RefusedWitnessMovesOnToTheNextVariant) {
   scene::ClutterParams p;
