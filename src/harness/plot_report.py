@@ -29,6 +29,27 @@ def positions(groups):
     return list(range(len(groups))), [g["label"] for g in groups], "group"
 
 
+# Measured series, one per planner (a sweep of several planners has a group per planner and N).
+OURS = {"htamp": ("tab:blue", "o"), "ap1": ("black", "v"), "ap2": ("tab:red", "^")}
+
+
+def by_planner(groups):
+    """[(planner, its groups)] in order of first appearance; one series when every group is one planner's."""
+    out = {}
+    for g in groups:
+        out.setdefault(g.get("planner", "htamp"), []).append(g)
+    return list(out.items())
+
+
+def paper_points(groups, key, scale):
+    """The paper's value per distinct N among the groups (a multi-planner sweep repeats each N)."""
+    seen = {}
+    for g in groups:
+        if "paper" in g and g["objects"] not in seen:
+            seen[g["objects"]] = scale * g["paper"][key]
+    return sorted(seen), [seen[n] for n in sorted(seen)]
+
+
 def save(fig, out_dir, name):
     fig.tight_layout()
     for ext in ("png", "svg"):
@@ -37,22 +58,25 @@ def save(fig, out_dir, name):
 
 
 def success_rate(groups, out_dir, title):
-    x, ticks, xlabel = positions(groups)
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    rate = [100 * g["success_rate"] for g in groups]
-    low = [100 * (g["success_rate"] - g["wilson_low"]) for g in groups]
-    high = [100 * (g["wilson_high"] - g["success_rate"]) for g in groups]
-    ax.errorbar(x, rate, yerr=[low, high], fmt="o-", capsize=4, color="tab:blue", label="ours (95 % Wilson)")
+    series = by_planner(groups)
+    for planner, gs in series:
+        x, ticks, xlabel = positions(gs)
+        color, marker = OURS.get(planner, ("tab:blue", "o"))
+        rate = [100 * g["success_rate"] for g in gs]
+        low = [100 * (g["success_rate"] - g["wilson_low"]) for g in gs]
+        high = [100 * (g["wilson_high"] - g["success_rate"]) for g in gs]
+        label = "ours (95 % Wilson)" if len(series) == 1 else planner + " measured (95 % Wilson)"
+        ax.errorbar(x, rate, yerr=[low, high], fmt=marker + "-", capsize=4, color=color, label=label)
+        for xi, g in zip(x, gs):
+            ax.annotate("%d/%d" % (g["successes"], g["runs"]), (xi, 100 * g["success_rate"]),
+                        textcoords="offset points", xytext=(6, -12), fontsize=8, color=color)
     for key, name, marker, color in (("success_htamp", "HTAMP (paper)", "s", "tab:green"),
                                      ("success_ap1", "Ap1 (paper)", "v", "tab:gray"),
                                      ("success_ap2", "Ap2 (paper)", "^", "tab:orange")):
-        px = [xi for xi, g in zip(x, groups) if "paper" in g]
-        py = [100 * g["paper"][key] for g in groups if "paper" in g]
-        if px:
+        px, py = paper_points(groups, key, 100)
+        if px and xlabel == "objects N":
             ax.plot(px, py, marker=marker, linestyle="--", color=color, label=name)
-    for xi, g in zip(x, groups):
-        ax.annotate("%d/%d" % (g["successes"], g["runs"]), (xi, 100 * g["success_rate"]),
-                    textcoords="offset points", xytext=(6, -12), fontsize=8)
     ax.set_xticks(x)
     ax.set_xticklabels(ticks)
     ax.set_ylim(-5, 105)
@@ -60,29 +84,33 @@ def success_rate(groups, out_dir, title):
     ax.set_ylabel("success rate %  (physics verdict)")
     ax.set_title(title + "\nsuccess rate", fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4, frameon=False)
+    ax.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4 if len(series) == 1 else 2,
+              frameon=False)
     save(fig, out_dir, "success_rate")
 
 
 def planning_time(groups, out_dir, title):
-    x, ticks, xlabel = positions(groups)
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    med = [g["median_total"] for g in groups]
-    low = [g["median_total"] - g["q1_total"] for g in groups]
-    high = [g["q3_total"] - g["median_total"] for g in groups]
-    spread = (max(x) - min(x)) / 40.0 if len(x) > 1 else 0.05
-    if len(x) == 1:
-        ax.set_xlim(x[0] - 0.5, x[0] + 0.5)
-    for xi, g in zip(x, groups):
-        ts = g["t_total"]
-        ax.scatter([xi + spread * ((k % 5) - 2) / 2 for k in range(len(ts))], ts, s=8, color="tab:blue", alpha=0.3)
-    ax.errorbar(x, med, yerr=[low, high], fmt="o-", capsize=4, color="tab:blue", label="ours: median, quartiles")
+    series = by_planner(groups)
+    for planner, gs in series:
+        x, ticks, xlabel = positions(gs)
+        color, marker = OURS.get(planner, ("tab:blue", "o"))
+        med = [g["median_total"] for g in gs]
+        low = [g["median_total"] - g["q1_total"] for g in gs]
+        high = [g["q3_total"] - g["median_total"] for g in gs]
+        spread = (max(x) - min(x)) / 40.0 if len(x) > 1 else 0.05
+        if len(x) == 1:
+            ax.set_xlim(x[0] - 0.5, x[0] + 0.5)
+        for xi, g in zip(x, gs):
+            ts = g["t_total"]
+            ax.scatter([xi + spread * ((k % 5) - 2) / 2 for k in range(len(ts))], ts, s=8, color=color, alpha=0.3)
+        label = "ours: median, quartiles" if len(series) == 1 else planner + " measured: median, quartiles"
+        ax.errorbar(x, med, yerr=[low, high], fmt=marker + "-", capsize=4, color=color, label=label)
     for key, name, marker, color in (("time_htamp", "HTAMP mean (paper)", "s", "tab:green"),
                                      ("time_ap1", "Ap1 mean (paper)", "v", "tab:gray"),
                                      ("time_ap2", "Ap2 mean (paper)", "^", "tab:orange")):
-        px = [xi for xi, g in zip(x, groups) if "paper" in g]
-        py = [g["paper"][key] for g in groups if "paper" in g]
-        if px:
+        px, py = paper_points(groups, key, 1)
+        if px and xlabel == "objects N":
             ax.plot(px, py, marker=marker, linestyle="--", color=color, label=name)
     if min(min(g["t_total"]) for g in groups if g["t_total"]) > 0:
         ax.set_yscale("log")

@@ -70,15 +70,15 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
       g.successes += r->success;
       g.monitored += r->monitored_physics != "not-run";
       g.monitored_successes += r->monitored_success;
-      g.mean_motion_calls += r->motion_calls;
-      g.mean_trials += r->trials;
-      g.mean_learned_facts += r->learned_facts;
       if (r->planner == "solved" && r->objects_moved >= 0) {
         ++g.moved_recorded;
         g.mean_objects_moved += r->objects_moved;
       }
-      if (r->planner == "error") continue;  // refused before planning: no planning time
+      if (r->planner == "error") continue;  // refused before planning: no planning time, no counters
       ++g.timed;
+      g.mean_motion_calls += r->motion_calls;
+      g.mean_trials += r->trials;
+      g.mean_learned_facts += r->learned_facts;
       totals.push_back(r->t_total);
       g.mean_total += r->t_total;
       g.mean_task += r->t_task;
@@ -100,7 +100,7 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
     for (double* m : {&g.mean_total, &g.mean_task, &g.mean_reasoning, &g.mean_motion, &g.mean_reachability,
                       &g.mean_spatial, &g.mean_manipulation})
       *m /= n;
-    for (double* m : {&g.mean_motion_calls, &g.mean_trials, &g.mean_learned_facts}) *m /= g.runs;
+    for (double* m : {&g.mean_motion_calls, &g.mean_trials, &g.mean_learned_facts}) *m /= n;
     if (g.moved_recorded > 0) g.mean_objects_moved /= g.moved_recorded;
     g.median_total = median(totals);
     g.q1_total = quantile(totals, 0.25);
@@ -165,7 +165,7 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
          << fmt("%.2f", p->manipulation) << " = " << fmt("%.2f", p->reachability + p->spatial + p->manipulation)
          << " | " << t("%.3f", g.mean_motion) << " | " << fmt("%.2f", p->motion) << " |\n";
     }
-    md << "\n## Counters (mean per run)\n\n"
+    md << "\n## Counters (mean per run that planned)\n\n"
        << "Motion-planner calls are RRT-Connect queries (Ap2: its one kinodynamic query); trials are HTAMP's\n"
        << "restarts and Ap1's task plans; objects moved is over the solved runs (Ap2: the target and the\n"
        << "objects it pushed more than 2 cm), n/a where the runs file does not record it.\n\n"
@@ -235,7 +235,8 @@ std::string summary_json(const std::vector<RunRecord>& runs, const std::string& 
     std::vector<double> totals;
     for (const RunRecord& r : runs)
       if (group_key(r) == g.label && r.planner != "error") totals.push_back(r.t_total);
-    nlohmann::json j{{"label", g.label},          {"objects", g.objects},         {"runs", g.runs},
+    nlohmann::json j{{"label", g.label},          {"planner", g.planner},         {"objects", g.objects},
+                     {"runs", g.runs},
                      {"planned", g.planned},      {"successes", g.successes},     {"success_rate", g.success_rate},
                      {"wilson_low", g.wilson_low}, {"wilson_high", g.wilson_high}, {"median_total", g.median_total},
                      {"q1_total", g.q1_total},    {"q3_total", g.q3_total},       {"mean_total", g.mean_total},

@@ -31,7 +31,7 @@ struct GroupSummary {
   double mean_reachability = 0, mean_spatial = 0, mean_manipulation = 0;
   double median_plan_length = 0;
   int timed = 0;                // runs that planned (not refused before planning): the times are over these
-  double mean_motion_calls = 0, mean_trials = 0, mean_learned_facts = 0;  // over all runs
+  double mean_motion_calls = 0, mean_trials = 0, mean_learned_facts = 0;  // over the runs that planned
   int moved_recorded = 0;       // solved runs whose objects_moved was recorded
   double mean_objects_moved = 0;  // over those
   bool deterministic = true;    // runs with the same scene and planner seed have the same plan hash

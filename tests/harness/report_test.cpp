@@ -147,9 +147,12 @@ TEST(Report, RunsRefusedBeforePlanningHaveNoTime) {
   EXPECT_NEAR(g.median_total, 25.0, 1e-12);
   EXPECT_NEAR(g.mean_total, 25.0, 1e-12);
   EXPECT_NEAR(g.mean_reasoning, 12.5, 1e-12);
+  runs[0].motion_calls = 4;
+  runs[2].motion_calls = 8;
+  EXPECT_NEAR(summarize(runs)[0].mean_motion_calls, 6.0, 1e-12);
 }
 
-// The counters per planner: means over all runs, objects moved over the solved runs that recorded it
+// The counters per planner: means over the runs, objects moved over the solved runs that recorded it
 // (runs files written before the column read as "not recorded").
 TEST(Report, CountersStandPerPlanner) {
   RunRecord a = run("clutter-15", 15, 1, 1, true, 1.0), b = run("clutter-15", 15, 2, 1, true, 1.0);
