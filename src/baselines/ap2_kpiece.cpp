@@ -131,8 +131,6 @@ class Ap2Search {
   Random& random() { return random_; }
   long spent() const { return propagator_.propagations() + test_propagations_; }
   long grasp_tests() const { return grasp_tests_; }
-  bool has_grasps() const { return !grasps_.empty(); }
-  int grasp_count() const { return static_cast<int>(grasps_.size()); }
   const std::vector<ReachableGrasp>& grasps() const { return grasps_; }
 
   // Where the TCP should go next from a state: the pre-grasp of the nearest grasp, or along that grasp's
@@ -185,11 +183,8 @@ class Ap2Search {
            angle_between(a.grasp.linear(), tcp.linear()) < options_.grasp_angle_tolerance;
   }
 
-  // Joint velocities (rad/s) that move the TCP from the state's pose towards `goal`: damped least squares
-  // on MuJoCo's TCP Jacobian, scaled into the speed bounds.
-  // `duration` (s) is how long the control is held: the error is closed over it, so the steering does not
-  // overshoot a grasp a few millimetres away.
-  // Joint velocities towards the aim, held `duration` s. Far from the pre-grasp: straight in joint space to
+  // Joint velocities (rad/s) towards the aim, closing the error over the `duration` s the control is held
+  // (so a grasp a few millimetres away is not overshot). Far from the pre-grasp: straight in joint space to
   // its collision-free configuration (Cartesian steering alone drives the forearm into the table). Near
   // it and along the approach: damped least squares on the TCP error, the arm's redundancy pulled
   // towards the aim's configuration. The error is taken from the servos' setpoint (the state's knot), not
@@ -383,8 +378,8 @@ class SteeringControlSampler : public oc::ControlSampler {
   }
   void sample(oc::Control* c, const ob::State* s) override { sampleNext(c, nullptr, s); }
   void sampleNext(oc::Control* c, const oc::Control*) override { sample(c); }
-  // A steering control picks its own duration first and closes the error over it; its noise shrinks with
-  // the distance to the aim (full at 5 cm and beyond), so the last centimetres can be closed.
+  // A steering control picks its own duration first and closes the error over it; its noise is a share of
+  // its own largest joint speed, so it shrinks as the aim comes near and the last millimetres can be closed.
   void sampleNext(oc::Control* c, const oc::Control*, const ob::State* s) override {
     if (!search_.random().chance(search_.options().steer_fraction)) return sample(c);
     const Ap2Options& o = search_.options();
@@ -475,11 +470,10 @@ Ap2Result solve_ap2(const scene::Problem& problem, const geometry::RobotModel& r
   result.arm = arm;
 
   Ap2Search search(problem, robot, target, options);
-  result.reachable_grasps = search.grasp_count();
-  result.least_in_the_way = -1;
+  result.reachable_grasps = static_cast<int>(search.grasps().size());
   for (const auto& g : search.grasps())
     if (result.least_in_the_way < 0 || g.in_the_way < result.least_in_the_way) result.least_in_the_way = g.in_the_way;
-  if (!search.has_grasps()) {
+  if (search.grasps().empty()) {
     result.status = Ap2Result::Status::NoPlan;
     result.message = "the target has no grasp the arm reaches (grasp and pre-grasp, against the table and the other arm)";
     return result;

@@ -61,7 +61,8 @@ std::vector<GroupSummary> summarize(const std::vector<RunRecord>& runs) {
     const auto& rs = by_label[g.label];
     g.runs = static_cast<int>(rs.size());
     g.objects = rs.front()->objects;
-    std::vector<double> totals, lengths;
+    std::vector<double>& totals = g.totals;
+    std::vector<double> lengths;
     std::map<std::pair<uint64_t, uint64_t>, std::string> hash_of;
     for (const RunRecord* r : rs) {
       if (r->objects != g.objects) g.objects = 0;
@@ -232,15 +233,12 @@ std::string markdown_report(const std::vector<RunRecord>& runs, const std::strin
 std::string summary_json(const std::vector<RunRecord>& runs, const std::string& title) {
   nlohmann::json groups = nlohmann::json::array();
   for (const GroupSummary& g : summarize(runs)) {
-    std::vector<double> totals;
-    for (const RunRecord& r : runs)
-      if (group_key(r) == g.label && r.planner != "error") totals.push_back(r.t_total);
     nlohmann::json j{{"label", g.label},          {"planner", g.planner},         {"objects", g.objects},
                      {"runs", g.runs},
                      {"planned", g.planned},      {"successes", g.successes},     {"success_rate", g.success_rate},
                      {"wilson_low", g.wilson_low}, {"wilson_high", g.wilson_high}, {"median_total", g.median_total},
                      {"q1_total", g.q1_total},    {"q3_total", g.q3_total},       {"mean_total", g.mean_total},
-                     {"t_total", totals},         {"mean_task", g.mean_task},     {"mean_reasoning", g.mean_reasoning},
+                     {"t_total", g.totals},         {"mean_task", g.mean_task},     {"mean_reasoning", g.mean_reasoning},
                      {"mean_motion", g.mean_motion}, {"mean_reachability", g.mean_reachability},
                      {"mean_spatial", g.mean_spatial}, {"mean_manipulation", g.mean_manipulation}};
     if (g.monitored > 0) j["monitored"] = {{"runs", g.monitored}, {"successes", g.monitored_successes}};

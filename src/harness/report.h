@@ -24,6 +24,7 @@ struct GroupSummary {
   double success_rate = 0;      // successes / runs
   // Planning time over the runs that planned (a failed run counts with the time it took; a run refused
   // before planning, status "error", has no planning time and is left out), s.
+  std::vector<double> totals;   // each such run's planning time, in run order
   double mean_total = 0, median_total = 0, max_total = 0;
   double q1_total = 0, q3_total = 0;  // quartiles
   double wilson_low = 0, wilson_high = 0;  // 95 % Wilson score interval of the success rate
