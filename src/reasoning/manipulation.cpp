@@ -148,6 +148,7 @@ TransferChoice choose_transfer_grasp(const std::vector<int>& candidates,
       out.ok = true;
       out.grasp = g;
       out.blockers.clear();
+      out.pick_blockers.clear();
       out.hard = false;
       return out;
     }
@@ -156,6 +157,7 @@ TransferChoice choose_transfer_grasp(const std::vector<int>& candidates,
     b.insert(q.contacts.movable.begin(), q.contacts.movable.end());
     if (!have_best || b.size() < out.blockers.size()) {
       out.blockers = std::move(b);
+      out.pick_blockers = p.contacts.movable;
       out.grasp = g;
       out.hard = false;
       have_best = true;

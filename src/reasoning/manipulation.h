@@ -53,6 +53,7 @@ struct TransferChoice {
   int grasp = -1;                  // index into the object's grasps
   bool kinematic = false;          // some grasp worked kinematically at both ends
   std::set<std::string> blockers;  // movable objects in the way of the least blocked grasp
+  std::set<std::string> pick_blockers;  // of them, those in the way at the pick
   bool hard = false;               // every kinematic grasp touches an obstacle or the robot
 };
 

@@ -38,7 +38,7 @@ struct WitnessOptions {
   // the friction grasp must not hang over one), clear of every object standing there by `gap`, and outside
   // discs of keep_out_radius around the target and along its approach corridor towards the robot (room for
   // the hands that open the ring and take the target).
-  double place_x_min = 0.24, place_x_max = 0.62;
+  double place_x_min = SlotParams().x_min, place_x_max = SlotParams().x_max;  // the planner's away slots
   double place_y_inner = 0.05, place_y_outer = 0.45;
   double place_gap = 0.015;      // m
   double keep_out_radius = 0.15; // m

@@ -88,7 +88,7 @@ bool GeometricChecker::reject(Pass& p, const std::vector<std::optional<task::Fac
 // Objects in the way only where this relaxed plan carried them: their places are sampled again and the
 // check is redone.
 void GeometricChecker::resample(Pass& p, const std::vector<int>& misplaced) {
-  for (int b : misplaced) ctx_.slots.forget(b, p.carried[b]);
+  for (int b : misplaced) ctx_.slots.forget_in_the_way(b, p.carried[b]);
   p.resampled = true;
 }
 

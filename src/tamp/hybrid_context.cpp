@@ -40,6 +40,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
     for (const Eigen::Vector2d& c : keep_out_)
       for (double back = 0; back <= params_.keep_out_corridor + 1e-9; back += 0.5 * params_.keep_out_radius)
         r.keep_out.emplace_back(c - Eigen::Vector2d(back, 0), params_.keep_out_radius);
+    for (const Eigen::Vector2d& c : in_the_way_) r.keep_out.emplace_back(c, params_.in_the_way_radius);
   }
   r.gap = params_.gap;
   r.samples = params_.samples;
@@ -57,6 +58,13 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
   }
   rules_.constrain_by_regions(object, slot, arm, r);
   return r;
+}
+
+void SlotTable::forget_in_the_way(int object, int slot) {
+  const std::optional<Pose>& at = poses_.stored(object, slot);
+  if (at && params_.in_the_way_radius > 0 && geometry_.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away)
+    in_the_way_.push_back(at->translation().head<2>());
+  poses_.forget(object, slot);
 }
 
 const Realized* HtampContext::realized_of(const task::State& s) const {

@@ -33,7 +33,7 @@ struct SlotParams {
   double gap = 0.015;                 // placement clearance to every other object's slots (m)
   double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free) ...
   double keep_out_corridor = 0.25;    // ... and along -x towards the robot this far
-  double x_min = 0.26, x_max = 0.58;  // away slots, world x
+  double x_min = 0.24, x_max = 0.62;  // away slots, world x (also the witness's: no witness place is out of bounds)
   // Away slots: |y| band on the arm's own side, 5 cm inside the table's edge (an object that turns in the
   // friction grasp must not hang over it).
   double y_inner = 0.0, y_outer = 0.45;
@@ -42,6 +42,9 @@ struct SlotParams {
   int attempts = 8;                   // placement + manipulation tries (Alg. 1's Max)
   int near_pick_attempts = 4;         // of them, with the object in the hand: within 12 cm of the pick
   bool alternate_yaw = true;          // every other away-slot try keeps the object's yaw
+  // An away slot found in the way of a later grasp or carry is resampled; later away slots keep this far
+  // (m, centre to centre) from where it stood, since the hand's way there stays the same (0: not kept).
+  double in_the_way_radius = 0.05;
 };
 
 // The slots' poses, how new ones are sampled, and the stacking / hand-over rules that read them.
@@ -55,6 +58,8 @@ class SlotTable {
   std::optional<Pose> pose(int object, int slot) const { return poses_.pose(object, slot); }
   void assign(int object, int slot, const Pose& pose) { poses_.assign(object, slot, pose); }
   void forget(int object, int slot) { poses_.forget(object, slot); }
+  // The slot's pose was in the way of a later motion: forgotten, and later away slots keep off its spot.
+  void forget_in_the_way(int object, int slot);
   const StackingRules& rules() const { return rules_; }
   // How often the slot has been sampled (each sampling round draws other samples).
   int next_round(int object, int slot) { return rounds_[{object, slot}]++; }
@@ -73,6 +78,7 @@ class SlotTable {
   SlotPoses poses_;
   StackingRules rules_;  // after poses_, which it reads
   std::vector<Eigen::Vector2d> keep_out_;
+  std::vector<Eigen::Vector2d> in_the_way_;  // spots of away slots found in the way (forget_in_the_way)
   std::map<std::pair<int, int>, int> rounds_;
   uint64_t salt_ = 0;
 };

@@ -21,7 +21,8 @@ std::optional<int> carried_grasp(const Realized* real, const DecodedState& d, co
 }  // namespace
 
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
-                std::optional<int> held_grasp, bool* placed, std::set<std::string>* blockers) {
+                std::optional<int> held_grasp, bool* placed, std::set<std::string>* blockers,
+                std::set<std::string>* pick_blockers) {
   if (placed) *placed = false;
   const SlotParams& sp = ctx.slots.params();
   const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
@@ -48,14 +49,15 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
     if (ctx.log)
-      std::fprintf(ctx.log, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu\n",
+      std::fprintf(ctx.log, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu (at the pick %zu)\n",
                    ctx.problem.movable[object].name.c_str(), slot, attempt, p.pose.translation().x(),
-                   p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size());
+                   p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size(), t.pick_blockers.size());
     if (t.ok) {
       ctx.slots.assign(object, slot, p.pose);
       return t.grasp;
     }
     if (blockers) blockers->insert(t.blockers.begin(), t.blockers.end());
+    if (pick_blockers) pick_blockers->insert(t.pick_blockers.begin(), t.pick_blockers.end());
   }
   return -1;
 }
@@ -112,8 +114,8 @@ bool RelaxedGeometricReasoning::move_holding(RelaxedWalk& p, const ActionRef& r)
   int grasp = -1;
   if (!to) {
     bool placed = false;
-    std::set<std::string> blockers;
-    grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers);
+    std::set<std::string> blockers, pick_blockers;
+    grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers, &pick_blockers);
     if (grasp < 0) {
       // In the way only where the relaxed plan carried them: an order the search has to find, not a fact
       // about this arm; their places are sampled again, else nothing is learned.
@@ -126,6 +128,14 @@ bool RelaxedGeometricReasoning::move_holding(RelaxedWalk& p, const ActionRef& r)
         if (!p.may_resample) return false;
         p.resample(misplaced);
         return true;
+      }
+      // Places exist and the grasps that would carry the object there are blocked at the pick by objects
+      // standing where the state has them: they must leave first (isCrit for the pick), as for the move.
+      if (!held && placed) {
+        std::vector<std::optional<task::FactId>> facts;
+        for (const std::string& name : pick_blockers)
+          facts.push_back(g.iscrit(ctx_.reasoner.object_index(name), r.object, r.from_slot, r.arm));
+        if (p.reject(facts, Learned::IsCrit)) return true;
       }
       // Places exist but this arm cannot carry the object there: UnReach; no place at all: Infeas.
       if (ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot)) return false;

@@ -54,8 +54,10 @@ class RelaxedGeometricReasoning {
 // Samples a slot's pose for `object` carried by `arm` so that the transfer from `from` works (spatial then
 // manipulation reasoning, up to SlotParams::attempts times); assigns it on success. Shared with the lazy
 // motion planner. Returns the transfer grasp, or -1; `placed` (optional): spatial reasoning found a place;
-// `blockers` (optional): the movable objects in the way of the failed transfers.
+// `blockers` (optional): the movable objects in the way of the failed transfers, `pick_blockers` (optional)
+// those of them in the way at the pick.
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
-                std::optional<int> held_grasp, bool* placed = nullptr, std::set<std::string>* blockers = nullptr);
+                std::optional<int> held_grasp, bool* placed = nullptr, std::set<std::string>* blockers = nullptr,
+                std::set<std::string>* pick_blockers = nullptr);
 
 }  // namespace htamp::tamp
