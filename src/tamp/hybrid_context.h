@@ -45,6 +45,7 @@ struct SlotParams {
   // An away slot found in the way of a later grasp or carry is resampled; later away slots keep this far
   // (m, centre to centre) from where it stood, since the hand's way there stays the same (0: not kept).
   double in_the_way_radius = 0.05;
+  double fixed_keep_out = 0.06;       // m beyond a fixed object's half diagonal: no away slot there
 };
 
 // The slots' poses, how new ones are sampled, and the stacking / hand-over rules that read them.

@@ -1,5 +1,5 @@
-name: clutter_15_s8
-description: "Cluttered table (HTAMP paper, section 8): hold the red target among 15 objects, side grasps only; seed 8."
+name: clutter_15_s8_v1
+description: "Cluttered table (HTAMP paper, section 8): hold the red target among 15 objects, side grasps only; seed 8, variant 1."
 table:
   center: [0.46, 0]
   size: [0.6, 1]
@@ -17,151 +17,152 @@ robot:
 movable:
   - name: red
     shape: cylinder
-    radius: 0.0195
-    height: 0.097
-    position: [0.406, 0.012, 0.1485]
+    radius: 0.0185
+    height: 0.098
+    position: [0.405, -0.019, 0.149]
     yaw: 0
     on: table
     mass: 0.1
     color: [0.9, 0.05, 0.05, 1]
   - name: obj01
     shape: box
-    size: [0.03, 0.034, 0.115]
-    position: [0.448, 0.0585, 0.1575]
-    yaw: 0.835
-    on: table
-    mass: 0.15
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj02
-    shape: box
-    size: [0.029, 0.028, 0.091]
-    position: [0.3875, 0.07, 0.1455]
-    yaw: 1.882
-    on: table
-    mass: 0.15
-    color: [0.95, 0.8, 0.15, 1]
-    features: [small, heavy]
-  - name: obj03
-    shape: cylinder
-    radius: 0.016
-    height: 0.094
-    position: [0.3445, 0.025, 0.147]
-    yaw: 2.93
-    on: table
-    mass: 0.14
-    color: [0.9, 0.55, 0.2, 1]
-  - name: obj04
-    shape: box
-    size: [0.039, 0.038, 0.093]
-    position: [0.359, -0.04, 0.1465]
-    yaw: -2.306185307
-    on: table
-    mass: 0.11
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big]
-  - name: obj05
-    shape: cylinder
-    radius: 0.0125
-    height: 0.103
-    position: [0.4245, -0.046, 0.1515]
-    yaw: -1.259185307
+    size: [0.039, 0.036, 0.107]
+    position: [0.4755, -0.005, 0.1535]
+    yaw: 0.193
     on: table
     mass: 0.135
-    color: [0.55, 0.35, 0.75, 1]
-    features: [small]
-  - name: obj06
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big]
+  - name: obj02
     shape: box
-    size: [0.029, 0.026, 0.089]
-    position: [0.4685, -0.0015, 0.1445]
-    yaw: -0.2121853072
+    size: [0.033, 0.032, 0.116]
+    position: [0.4255, 0.04, 0.158]
+    yaw: 1.24
     on: table
-    mass: 0.09
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small]
-  - name: obj07
+    mass: 0.065
+    color: [0.55, 0.35, 0.75, 1]
+    features: [big, light]
+  - name: obj03
     shape: box
-    size: [0.036, 0.038, 0.063]
-    position: [0.4895, 0.428, 0.1315]
-    yaw: 2.763
+    size: [0.03, 0.036, 0.098]
+    position: [0.362, 0.0305, 0.149]
+    yaw: 2.288
+    on: table
+    mass: 0.13
+    color: [0.95, 0.8, 0.15, 1]
+  - name: obj04
+    shape: box
+    size: [0.039, 0.026, 0.11]
+    position: [0.342, -0.0315, 0.155]
+    yaw: -2.948185307
     on: table
     mass: 0.06
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big, light]
-  - name: obj08
-    shape: box
-    size: [0.026, 0.026, 0.075]
-    position: [0.419, -0.418, 0.1375]
-    yaw: 1.959
-    on: table
-    mass: 0.175
     color: [0.2, 0.45, 0.85, 1]
-    features: [small, heavy]
-  - name: obj09
-    shape: box
-    size: [0.04, 0.038, 0.077]
-    position: [0.4285, 0.428, 0.1385]
-    yaw: 1.84
-    on: table
-    mass: 0.18
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big, heavy]
-  - name: obj10
+    features: [big, light]
+  - name: obj05
     shape: cylinder
-    radius: 0.0195
-    height: 0.066
-    position: [0.469, -0.4255, 0.133]
-    yaw: -2.201
+    radius: 0.0135
+    height: 0.114
+    position: [0.3835, -0.0815, 0.157]
+    yaw: -1.901185307
     on: table
-    mass: 0.14
-    color: [0.45, 0.3, 0.2, 1]
+    mass: 0.125
+    color: [0.2, 0.7, 0.75, 1]
     features: [big]
-  - name: obj11
-    shape: box
-    size: [0.033, 0.033, 0.098]
-    position: [0.491, 0.2705, 0.149]
-    yaw: 0.823
+  - name: obj06
+    shape: cylinder
+    radius: 0.014
+    height: 0.098
+    position: [0.445, -0.065, 0.149]
+    yaw: -0.8541853072
     on: table
-    mass: 0.18
-    color: [0.95, 0.8, 0.15, 1]
-    features: [heavy]
-  - name: obj12
+    mass: 0.195
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, heavy]
+  - name: obj07
     shape: cylinder
     radius: 0.0175
-    height: 0.096
-    position: [0.406, 0.3265, 0.148]
-    yaw: 0.322
+    height: 0.075
+    position: [0.4405, 0.4255, 0.1375]
+    yaw: 2.014
     on: table
-    mass: 0.06
-    color: [0.45, 0.3, 0.2, 1]
-    features: [light]
-  - name: obj13
-    shape: box
-    size: [0.04, 0.03, 0.106]
-    position: [0.3425, -0.2085, 0.153]
-    yaw: -2.561
-    on: table
-    mass: 0.185
-    color: [0.45, 0.3, 0.2, 1]
-    features: [big, heavy]
-  - name: obj14
-    shape: cylinder
-    radius: 0.02
-    height: 0.109
-    position: [0.416, 0.27, 0.1545]
-    yaw: -1.494
-    on: table
-    mass: 0.16
-    color: [0.9, 0.55, 0.2, 1]
-    features: [big, heavy]
-  - name: obj15
-    shape: box
-    size: [0.035, 0.03, 0.062]
-    position: [0.481, -0.1965, 0.131]
-    yaw: 0.378
-    on: table
-    mass: 0.1
+    mass: 0.05
     color: [0.55, 0.35, 0.75, 1]
-    features: [small]
+    features: [light]
+  - name: obj08
+    shape: cylinder
+    radius: 0.0155
+    height: 0.077
+    position: [0.496, -0.456, 0.1385]
+    yaw: -1.712
+    on: table
+    mass: 0.09
+    color: [0.2, 0.7, 0.75, 1]
+  - name: obj09
+    shape: cylinder
+    radius: 0.0145
+    height: 0.074
+    position: [0.5065, 0.4225, 0.137]
+    yaw: 0.757
+    on: table
+    mass: 0.08
+    color: [0.45, 0.3, 0.2, 1]
+    features: [small, light]
+  - name: obj10
+    shape: box
+    size: [0.034, 0.029, 0.073]
+    position: [0.4515, -0.4275, 0.1365]
+    yaw: -1.411
+    on: table
+    mass: 0.095
+    color: [0.9, 0.55, 0.2, 1]
+  - name: obj11
+    shape: cylinder
+    radius: 0.0165
+    height: 0.092
+    position: [0.4165, 0.2865, 0.146]
+    yaw: -0.213
+    on: table
+    mass: 0.17
+    color: [0.2, 0.45, 0.85, 1]
+    features: [heavy]
+  - name: obj12
+    shape: box
+    size: [0.041, 0.032, 0.067]
+    position: [0.296, -0.3195, 0.1335]
+    yaw: -2.9
+    on: table
+    mass: 0.075
+    color: [0.2, 0.45, 0.85, 1]
+    features: [big, light]
+  - name: obj13
+    shape: cylinder
+    radius: 0.0195
+    height: 0.109
+    position: [0.321, 0.263, 0.1545]
+    yaw: 2.412
+    on: table
+    mass: 0.105
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big]
+  - name: obj14
+    shape: box
+    size: [0.031, 0.039, 0.101]
+    position: [0.3975, -0.2795, 0.1505]
+    yaw: -2.966
+    on: table
+    mass: 0.095
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big]
+  - name: obj15
+    shape: cylinder
+    radius: 0.0185
+    height: 0.073
+    position: [0.2505, -0.176, 0.1365]
+    yaw: -2.146
+    on: table
+    mass: 0.155
+    color: [0.2, 0.7, 0.75, 1]
+    features: [heavy]
 goal:
   - (holding ?arm red)

@@ -1,5 +1,5 @@
-name: clutter_25_s1_v1
-description: "Cluttered table (HTAMP paper, section 8): hold the red target among 25 objects, side grasps only; seed 1, variant 1."
+name: clutter_25_s1
+description: "Cluttered table (HTAMP paper, section 8): hold the red target among 25 objects, side grasps only; seed 1."
 table:
   center: [0.46, 0]
   size: [0.6, 1]
@@ -18,243 +18,246 @@ movable:
   - name: red
     shape: cylinder
     radius: 0.0195
-    height: 0.107
-    position: [0.397, 0, 0.1535]
+    height: 0.096
+    position: [0.403, 0.001, 0.148]
     yaw: 0
     on: table
     mass: 0.1
     color: [0.9, 0.05, 0.05, 1]
   - name: obj01
-    shape: box
-    size: [0.032, 0.034, 0.105]
-    position: [0.4525, 0.046, 0.1525]
-    yaw: 0.695
-    on: table
-    mass: 0.12
-    color: [0.95, 0.8, 0.15, 1]
-  - name: obj02
-    shape: cylinder
-    radius: 0.016
-    height: 0.116
-    position: [0.3955, 0.0685, 0.158]
-    yaw: 1.592
-    on: table
-    mass: 0.1
-    color: [0.15, 0.65, 0.3, 1]
-    features: [big]
-  - name: obj03
     shape: cylinder
     radius: 0.014
-    height: 0.088
-    position: [0.342, 0.042, 0.144]
-    yaw: 2.49
+    height: 0.118
+    position: [0.4705, 0.008, 0.159]
+    yaw: 0.107
     on: table
-    mass: 0.11
-    color: [0.6, 0.6, 0.6, 1]
-    features: [small]
+    mass: 0.2
+    color: [0.95, 0.8, 0.15, 1]
+    features: [big, heavy]
+  - name: obj02
+    shape: cylinder
+    radius: 0.0155
+    height: 0.099
+    position: [0.4415, 0.062, 0.1495]
+    yaw: 1.004
+    on: table
+    mass: 0.105
+    color: [0.45, 0.3, 0.2, 1]
+  - name: obj03
+    shape: cylinder
+    radius: 0.016
+    height: 0.1
+    position: [0.38, 0.068, 0.15]
+    yaw: 1.902
+    on: table
+    mass: 0.185
+    color: [0.2, 0.7, 0.75, 1]
+    features: [heavy]
   - name: obj04
-    shape: box
-    size: [0.031, 0.031, 0.102]
-    position: [0.331, -0.0165, 0.151]
-    yaw: -2.896185307
+    shape: cylinder
+    radius: 0.0175
+    height: 0.095
+    position: [0.333, 0.026, 0.1475]
+    yaw: 2.799
     on: table
-    mass: 0.12
-    color: [0.6, 0.6, 0.6, 1]
+    mass: 0.15
+    color: [0.15, 0.65, 0.3, 1]
+    features: [heavy]
   - name: obj05
     shape: box
-    size: [0.026, 0.03, 0.109]
-    position: [0.368, -0.0635, 0.1545]
-    yaw: -1.998185307
+    size: [0.028, 0.025, 0.117]
+    position: [0.3445, -0.035, 0.1585]
+    yaw: -2.586185307
     on: table
-    mass: 0.085
-    color: [0.2, 0.7, 0.75, 1]
-    features: [small]
+    mass: 0.165
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big, heavy]
   - name: obj06
     shape: box
     size: [0.031, 0.026, 0.111]
-    position: [0.427, -0.059, 0.1555]
-    yaw: -1.100185307
+    position: [0.3945, -0.0695, 0.1555]
+    yaw: -1.688185307
     on: table
-    mass: 0.085
-    color: [0.15, 0.65, 0.3, 1]
+    mass: 0.14
+    color: [0.95, 0.8, 0.15, 1]
     features: [big]
   - name: obj07
     shape: box
-    size: [0.026, 0.029, 0.087]
-    position: [0.4605, -0.013, 0.1435]
-    yaw: -0.2031853072
+    size: [0.031, 0.035, 0.091]
+    position: [0.452, -0.049, 0.1455]
+    yaw: -0.7911853072
     on: table
-    mass: 0.115
-    color: [0.6, 0.6, 0.6, 1]
-    features: [small]
+    mass: 0.125
+    color: [0.95, 0.8, 0.15, 1]
   - name: obj08
     shape: box
-    size: [0.026, 0.033, 0.069]
-    position: [0.5165, 0.438, 0.1345]
-    yaw: 1.27
+    size: [0.033, 0.029, 0.076]
+    position: [0.454, 0.428, 0.138]
+    yaw: 1.25
     on: table
-    mass: 0.09
+    mass: 0.07
     color: [0.6, 0.6, 0.6, 1]
-    features: [small]
+    features: [light]
   - name: obj09
-    shape: box
-    size: [0.039, 0.04, 0.069]
-    position: [0.4315, -0.449, 0.1345]
-    yaw: -1.304
+    shape: cylinder
+    radius: 0.019
+    height: 0.07
+    position: [0.503, -0.4155, 0.135]
+    yaw: 1.278
     on: table
-    mass: 0.09
+    mass: 0.06
     color: [0.2, 0.7, 0.75, 1]
-    features: [big]
+    features: [big, light]
   - name: obj10
     shape: cylinder
     radius: 0.018
-    height: 0.064
-    position: [0.435, 0.4285, 0.132]
-    yaw: 2.403
+    height: 0.073
+    position: [0.508, 0.4375, 0.1365]
+    yaw: 0.523
     on: table
-    mass: 0.095
-    color: [0.2, 0.7, 0.75, 1]
-    features: [small]
-  - name: obj11
-    shape: cylinder
-    radius: 0.017
-    height: 0.077
-    position: [0.4835, -0.413, 0.1385]
-    yaw: -2.163
-    on: table
-    mass: 0.075
-    color: [0.2, 0.45, 0.85, 1]
-    features: [light]
-  - name: obj12
-    shape: cylinder
-    radius: 0.0165
-    height: 0.07
-    position: [0.3695, 0.146, 0.135]
-    yaw: -1.541
-    on: table
-    mass: 0.18
+    mass: 0.165
     color: [0.95, 0.8, 0.15, 1]
-    features: [small, heavy]
-  - name: obj13
-    shape: cylinder
-    radius: 0.0125
-    height: 0.067
-    position: [0.267, -0.1295, 0.1335]
-    yaw: -1.221
+    features: [heavy]
+  - name: obj11
+    shape: box
+    size: [0.026, 0.033, 0.079]
+    position: [0.433, -0.429, 0.1395]
+    yaw: 1.841
     on: table
-    mass: 0.11
+    mass: 0.17
     color: [0.2, 0.7, 0.75, 1]
+    features: [heavy]
+  - name: obj12
+    shape: box
+    size: [0.033, 0.026, 0.066]
+    position: [0.2505, -0.261, 0.133]
+    yaw: 1.498
+    on: table
+    mass: 0.085
+    color: [0.9, 0.55, 0.2, 1]
     features: [small]
+  - name: obj13
+    shape: box
+    size: [0.029, 0.033, 0.077]
+    position: [0.454, -0.2575, 0.1385]
+    yaw: 1.542
+    on: table
+    mass: 0.175
+    color: [0.6, 0.6, 0.6, 1]
+    features: [heavy]
   - name: obj14
     shape: cylinder
-    radius: 0.021
-    height: 0.081
-    position: [0.3725, -0.3375, 0.1405]
-    yaw: 2.052
+    radius: 0.0155
+    height: 0.113
+    position: [0.4365, -0.1265, 0.1565]
+    yaw: -2.044
     on: table
-    mass: 0.155
+    mass: 0.11
     color: [0.6, 0.6, 0.6, 1]
-    features: [big, heavy]
+    features: [big]
   - name: obj15
-    shape: cylinder
-    radius: 0.0195
-    height: 0.081
-    position: [0.4495, -0.232, 0.1405]
-    yaw: -1.467
-    on: table
-    mass: 0.195
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big, heavy]
-  - name: obj16
     shape: box
-    size: [0.036, 0.027, 0.07]
-    position: [0.378, 0.2425, 0.135]
-    yaw: 2.281
+    size: [0.04, 0.036, 0.069]
+    position: [0.4585, 0.3125, 0.1345]
+    yaw: 0.279
     on: table
-    mass: 0.15
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small, heavy]
+    mass: 0.07
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big, light]
+  - name: obj16
+    shape: cylinder
+    radius: 0.013
+    height: 0.099
+    position: [0.296, -0.2545, 0.1495]
+    yaw: 2.034
+    on: table
+    mass: 0.055
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, light]
   - name: obj17
     shape: box
-    size: [0.031, 0.029, 0.076]
-    position: [0.4235, -0.293, 0.138]
-    yaw: 1.801
+    size: [0.036, 0.04, 0.064]
+    position: [0.361, 0.3245, 0.132]
+    yaw: -0.163
     on: table
-    mass: 0.1
-    color: [0.55, 0.35, 0.75, 1]
+    mass: 0.075
+    color: [0.9, 0.55, 0.2, 1]
+    features: [big, light]
   - name: obj18
     shape: box
-    size: [0.025, 0.038, 0.083]
-    position: [0.4485, -0.151, 0.1415]
-    yaw: -0.462
+    size: [0.027, 0.033, 0.112]
+    position: [0.48, 0.0945, 0.156]
+    yaw: -1.664
     on: table
-    mass: 0.145
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big]
+    mass: 0.075
+    color: [0.45, 0.3, 0.2, 1]
+    features: [big, light]
   - name: obj19
-    shape: cylinder
-    radius: 0.0185
-    height: 0.072
-    position: [0.2815, 0.2945, 0.136]
-    yaw: -1.819
-    on: table
-    mass: 0.145
-    color: [0.9, 0.55, 0.2, 1]
-  - name: obj20
     shape: box
-    size: [0.027, 0.025, 0.088]
-    position: [0.258, 0.258, 0.144]
-    yaw: -0.278
+    size: [0.032, 0.037, 0.075]
+    position: [0.479, -0.3125, 0.1375]
+    yaw: -1.395
     on: table
-    mass: 0.19
-    color: [0.55, 0.35, 0.75, 1]
+    mass: 0.12
+    color: [0.15, 0.65, 0.3, 1]
+  - name: obj20
+    shape: cylinder
+    radius: 0.015
+    height: 0.065
+    position: [0.437, 0.171, 0.1325]
+    yaw: 1.896
+    on: table
+    mass: 0.195
+    color: [0.6, 0.6, 0.6, 1]
     features: [small, heavy]
   - name: obj21
     shape: cylinder
-    radius: 0.019
-    height: 0.093
-    position: [0.454, 0.17, 0.1465]
-    yaw: -1.024
+    radius: 0.0185
+    height: 0.1
+    position: [0.2535, 0.164, 0.15]
+    yaw: -1.511
     on: table
     mass: 0.095
-    color: [0.2, 0.7, 0.75, 1]
-    features: [big]
+    color: [0.55, 0.35, 0.75, 1]
   - name: obj22
     shape: cylinder
-    radius: 0.0155
-    height: 0.111
-    position: [0.328, 0.3225, 0.1555]
-    yaw: 1.186
-    on: table
-    mass: 0.055
-    color: [0.45, 0.3, 0.2, 1]
-    features: [big, light]
-  - name: obj23
-    shape: cylinder
-    radius: 0.0155
-    height: 0.077
-    position: [0.462, 0.328, 0.1385]
-    yaw: 1.13
-    on: table
-    mass: 0.145
-    color: [0.15, 0.65, 0.3, 1]
-  - name: obj24
-    shape: box
-    size: [0.041, 0.031, 0.1]
-    position: [0.4575, 0.2505, 0.15]
-    yaw: -1.686
-    on: table
-    mass: 0.08
-    color: [0.15, 0.65, 0.3, 1]
-    features: [big, light]
-  - name: obj25
-    shape: box
-    size: [0.028, 0.033, 0.077]
-    position: [0.3315, 0.211, 0.1385]
-    yaw: -1.803
+    radius: 0.0185
+    height: 0.066
+    position: [0.3205, -0.1535, 0.133]
+    yaw: -2.123
     on: table
     mass: 0.17
-    color: [0.9, 0.55, 0.2, 1]
-    features: [heavy]
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, heavy]
+  - name: obj23
+    shape: cylinder
+    radius: 0.0175
+    height: 0.068
+    position: [0.396, -0.1685, 0.134]
+    yaw: -2.44
+    on: table
+    mass: 0.07
+    color: [0.15, 0.65, 0.3, 1]
+    features: [small, light]
+  - name: obj24
+    shape: cylinder
+    radius: 0.018
+    height: 0.061
+    position: [0.492, -0.1885, 0.1305]
+    yaw: -0.671
+    on: table
+    mass: 0.145
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small]
+  - name: obj25
+    shape: cylinder
+    radius: 0.02
+    height: 0.092
+    position: [0.2965, 0.318, 0.146]
+    yaw: 0.24
+    on: table
+    mass: 0.175
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big, heavy]
 goal:
   - (holding ?arm red)

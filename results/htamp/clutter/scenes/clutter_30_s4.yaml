@@ -1,5 +1,5 @@
-name: clutter_30_s4_v15
-description: "Cluttered table (HTAMP paper, section 8): hold the red target among 30 objects, side grasps only; seed 4, variant 15."
+name: clutter_30_s4_v12
+description: "Cluttered table (HTAMP paper, section 8): hold the red target among 30 objects, side grasps only; seed 4, variant 12."
 table:
   center: [0.46, 0]
   size: [0.6, 1]
@@ -17,296 +17,298 @@ robot:
 movable:
   - name: red
     shape: cylinder
-    radius: 0.021
-    height: 0.108
-    position: [0.384, 0.016, 0.154]
+    radius: 0.02
+    height: 0.1
+    position: [0.382, -0.017, 0.15]
     yaw: 0
     on: table
     mass: 0.1
     color: [0.9, 0.05, 0.05, 1]
   - name: obj01
-    shape: box
-    size: [0.028, 0.026, 0.118]
-    position: [0.458, 0.016, 0.159]
-    yaw: 0.002
+    shape: cylinder
+    radius: 0.013
+    height: 0.119
+    position: [0.4535, -0.0085, 0.1595]
+    yaw: 0.121
     on: table
-    mass: 0.13
+    mass: 0.12
     color: [0.55, 0.35, 0.75, 1]
     features: [big]
   - name: obj02
     shape: box
-    size: [0.032, 0.032, 0.115]
-    position: [0.4305, 0.075, 0.1575]
-    yaw: 0.9
-    on: table
-    mass: 0.055
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big, light]
-  - name: obj03
-    shape: box
-    size: [0.035, 0.036, 0.117]
-    position: [0.3665, 0.091, 0.1585]
-    yaw: 1.797
+    size: [0.027, 0.035, 0.086]
+    position: [0.42, 0.045, 0.143]
+    yaw: 1.019
     on: table
     mass: 0.07
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big, light]
-  - name: obj04
-    shape: cylinder
-    radius: 0.0125
-    height: 0.099
-    position: [0.317, 0.048, 0.1495]
-    yaw: 2.695
-    on: table
-    mass: 0.165
-    color: [0.95, 0.8, 0.15, 1]
-    features: [small, heavy]
-  - name: obj05
-    shape: box
-    size: [0.028, 0.028, 0.098]
-    position: [0.3185, -0.016, 0.149]
-    yaw: -2.690185307
-    on: table
-    mass: 0.15
-    color: [0.95, 0.8, 0.15, 1]
-    features: [small, heavy]
-  - name: obj06
-    shape: cylinder
-    radius: 0.015
-    height: 0.102
-    position: [0.3665, -0.061, 0.151]
-    yaw: -1.793185307
-    on: table
-    mass: 0.055
-    color: [0.55, 0.35, 0.75, 1]
-    features: [small, light]
-  - name: obj07
-    shape: cylinder
-    radius: 0.014
-    height: 0.112
-    position: [0.431, -0.0425, 0.156]
-    yaw: -0.8951853072
-    on: table
-    mass: 0.195
     color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj08
-    shape: cylinder
-    radius: 0.013
-    height: 0.07
-    position: [0.517, 0.4115, 0.135]
-    yaw: -0.792
-    on: table
-    mass: 0.155
-    color: [0.9, 0.55, 0.2, 1]
-    features: [small, heavy]
-  - name: obj09
+    features: [light]
+  - name: obj03
     shape: box
-    size: [0.037, 0.039, 0.076]
-    position: [0.426, -0.43, 0.138]
-    yaw: 1.33
+    size: [0.027, 0.032, 0.118]
+    position: [0.357, 0.052, 0.159]
+    yaw: 1.916
     on: table
     mass: 0.135
     color: [0.45, 0.3, 0.2, 1]
     features: [big]
-  - name: obj10
+  - name: obj04
     shape: cylinder
-    radius: 0.018
-    height: 0.069
-    position: [0.473, 0.4405, 0.1345]
-    yaw: 3.058
-    on: table
-    mass: 0.1
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small]
-  - name: obj11
-    shape: box
-    size: [0.027, 0.03, 0.066]
-    position: [0.4895, -0.4205, 0.133]
-    yaw: -2.579
-    on: table
-    mass: 0.1
-    color: [0.95, 0.8, 0.15, 1]
-    features: [small]
-  - name: obj12
-    shape: cylinder
-    radius: 0.019
-    height: 0.064
-    position: [0.425, 0.4345, 0.132]
-    yaw: 2.049
-    on: table
-    mass: 0.15
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big, heavy]
-  - name: obj13
-    shape: cylinder
-    radius: 0.019
-    height: 0.068
-    position: [0.5195, -0.4555, 0.134]
-    yaw: -1.593
-    on: table
-    mass: 0.095
-    color: [0.15, 0.65, 0.3, 1]
-    features: [big]
-  - name: obj14
-    shape: cylinder
-    radius: 0.0135
-    height: 0.069
-    position: [0.2365, -0.2935, 0.1345]
-    yaw: 2.27
-    on: table
-    mass: 0.16
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small, heavy]
-  - name: obj15
-    shape: cylinder
-    radius: 0.017
-    height: 0.072
-    position: [0.332, -0.148, 0.136]
-    yaw: 1.876
+    radius: 0.0145
+    height: 0.109
+    position: [0.3095, 0.0075, 0.1545]
+    yaw: 2.814
     on: table
     mass: 0.125
-    color: [0.2, 0.45, 0.85, 1]
-  - name: obj16
+    color: [0.95, 0.8, 0.15, 1]
+    features: [small]
+  - name: obj05
+    shape: box
+    size: [0.036, 0.026, 0.09]
+    position: [0.312, -0.0615, 0.145]
+    yaw: -2.572185307
+    on: table
+    mass: 0.13
+    color: [0.45, 0.3, 0.2, 1]
+  - name: obj06
+    shape: box
+    size: [0.031, 0.036, 0.116]
+    position: [0.3735, -0.098, 0.158]
+    yaw: -1.674185307
+    on: table
+    mass: 0.115
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big]
+  - name: obj07
+    shape: box
+    size: [0.034, 0.031, 0.089]
+    position: [0.439, -0.073, 0.1445]
+    yaw: -0.7771853072
+    on: table
+    mass: 0.105
+    color: [0.45, 0.3, 0.2, 1]
+  - name: obj08
     shape: cylinder
-    radius: 0.0175
-    height: 0.066
-    position: [0.3305, -0.263, 0.133]
-    yaw: -0.174
+    radius: 0.013
+    height: 0.077
+    position: [0.512, 0.447, 0.1385]
+    yaw: 3.133
+    on: table
+    mass: 0.165
+    color: [0.55, 0.35, 0.75, 1]
+    features: [small, heavy]
+  - name: obj09
+    shape: box
+    size: [0.037, 0.041, 0.061]
+    position: [0.5025, -0.4445, 0.1305]
+    yaw: 1.767
+    on: table
+    mass: 0.18
+    color: [0.45, 0.3, 0.2, 1]
+    features: [big, heavy]
+  - name: obj10
+    shape: cylinder
+    radius: 0.0155
+    height: 0.079
+    position: [0.444, 0.454, 0.1395]
+    yaw: -1.891
+    on: table
+    mass: 0.145
+    color: [0.45, 0.3, 0.2, 1]
+  - name: obj11
+    shape: cylinder
+    radius: 0.0165
+    height: 0.077
+    position: [0.4175, -0.4565, 0.1385]
+    yaw: 1.059
     on: table
     mass: 0.17
-    color: [0.95, 0.8, 0.15, 1]
-    features: [small, heavy]
-  - name: obj17
-    shape: box
-    size: [0.03, 0.034, 0.06]
-    position: [0.396, -0.139, 0.13]
-    yaw: 1.794
-    on: table
-    mass: 0.155
     color: [0.45, 0.3, 0.2, 1]
-    features: [small, heavy]
+    features: [heavy]
+  - name: obj12
+    shape: cylinder
+    radius: 0.013
+    height: 0.07
+    position: [0.4245, 0.417, 0.135]
+    yaw: -1.113
+    on: table
+    mass: 0.145
+    color: [0.9, 0.55, 0.2, 1]
+    features: [small]
+  - name: obj13
+    shape: cylinder
+    radius: 0.014
+    height: 0.064
+    position: [0.449, -0.4235, 0.132]
+    yaw: -3.028
+    on: table
+    mass: 0.06
+    color: [0.95, 0.8, 0.15, 1]
+    features: [small, light]
+  - name: obj14
+    shape: box
+    size: [0.036, 0.039, 0.074]
+    position: [0.4775, -0.113, 0.137]
+    yaw: -0.977
+    on: table
+    mass: 0.165
+    color: [0.2, 0.45, 0.85, 1]
+    features: [big, heavy]
+  - name: obj15
+    shape: cylinder
+    radius: 0.0155
+    height: 0.113
+    position: [0.402, 0.1945, 0.1565]
+    yaw: 2.19
+    on: table
+    mass: 0.185
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big, heavy]
+  - name: obj16
+    shape: cylinder
+    radius: 0.02
+    height: 0.088
+    position: [0.424, 0.2625, 0.144]
+    yaw: -0.256
+    on: table
+    mass: 0.14
+    color: [0.45, 0.3, 0.2, 1]
+    features: [big]
+  - name: obj17
+    shape: cylinder
+    radius: 0.02
+    height: 0.074
+    position: [0.3765, -0.202, 0.137]
+    yaw: 0.944
+    on: table
+    mass: 0.185
+    color: [0.2, 0.45, 0.85, 1]
+    features: [big, heavy]
   - name: obj18
     shape: box
-    size: [0.031, 0.032, 0.111]
-    position: [0.2745, -0.1975, 0.1555]
-    yaw: 0.608
+    size: [0.025, 0.039, 0.088]
+    position: [0.248, -0.2385, 0.144]
+    yaw: -1.912
     on: table
-    mass: 0.095
-    color: [0.95, 0.8, 0.15, 1]
+    mass: 0.1
+    color: [0.15, 0.65, 0.3, 1]
     features: [big]
   - name: obj19
-    shape: box
-    size: [0.032, 0.033, 0.066]
-    position: [0.4825, -0.1055, 0.133]
-    yaw: -0.337
+    shape: cylinder
+    radius: 0.0205
+    height: 0.088
+    position: [0.3245, -0.1715, 0.144]
+    yaw: 3.115
     on: table
-    mass: 0.065
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small, light]
+    mass: 0.055
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big, light]
   - name: obj20
     shape: cylinder
     radius: 0.0185
-    height: 0.075
-    position: [0.453, 0.182, 0.1375]
-    yaw: 2.478
+    height: 0.11
+    position: [0.3075, -0.309, 0.155]
+    yaw: -0.276
     on: table
-    mass: 0.125
-    color: [0.2, 0.7, 0.75, 1]
+    mass: 0.135
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big]
   - name: obj21
-    shape: cylinder
-    radius: 0.0145
-    height: 0.098
-    position: [0.394, -0.2055, 0.149]
-    yaw: -1.274
-    on: table
-    mass: 0.06
-    color: [0.95, 0.8, 0.15, 1]
-    features: [small, light]
-  - name: obj22
     shape: box
-    size: [0.037, 0.028, 0.097]
-    position: [0.2785, -0.315, 0.1485]
-    yaw: 2.663
+    size: [0.026, 0.027, 0.077]
+    position: [0.2975, 0.332, 0.1385]
+    yaw: -1.924
     on: table
     mass: 0.08
-    color: [0.15, 0.65, 0.3, 1]
-    features: [light]
-  - name: obj23
-    shape: box
-    size: [0.036, 0.037, 0.08]
-    position: [0.4775, 0.247, 0.14]
-    yaw: -3.08
+    color: [0.2, 0.7, 0.75, 1]
+    features: [small, light]
+  - name: obj22
+    shape: cylinder
+    radius: 0.0185
+    height: 0.087
+    position: [0.368, -0.146, 0.1435]
+    yaw: -2.763
     on: table
-    mass: 0.055
-    color: [0.6, 0.6, 0.6, 1]
-    features: [light]
+    mass: 0.16
+    color: [0.2, 0.7, 0.75, 1]
+    features: [heavy]
+  - name: obj23
+    shape: cylinder
+    radius: 0.0125
+    height: 0.077
+    position: [0.262, -0.336, 0.1385]
+    yaw: 2.257
+    on: table
+    mass: 0.15
+    color: [0.45, 0.3, 0.2, 1]
+    features: [small, heavy]
   - name: obj24
     shape: cylinder
-    radius: 0.018
-    height: 0.078
-    position: [0.4585, -0.236, 0.139]
-    yaw: 0.062
+    radius: 0.0165
+    height: 0.067
+    position: [0.4775, 0.074, 0.1335]
+    yaw: 2.134
     on: table
-    mass: 0.165
-    color: [0.95, 0.8, 0.15, 1]
-    features: [heavy]
-  - name: obj25
-    shape: cylinder
-    radius: 0.014
-    height: 0.091
-    position: [0.4855, 0.335, 0.1455]
-    yaw: 0.207
-    on: table
-    mass: 0.05
-    color: [0.55, 0.35, 0.75, 1]
+    mass: 0.07
+    color: [0.2, 0.7, 0.75, 1]
     features: [small, light]
+  - name: obj25
+    shape: box
+    size: [0.038, 0.036, 0.06]
+    position: [0.4035, -0.267, 0.13]
+    yaw: 2.922
+    on: table
+    mass: 0.155
+    color: [0.95, 0.8, 0.15, 1]
+    features: [big, heavy]
   - name: obj26
     shape: cylinder
-    radius: 0.021
-    height: 0.077
-    position: [0.4255, -0.327, 0.1385]
-    yaw: -2.488
-    on: table
-    mass: 0.055
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big, light]
-  - name: obj27
-    shape: box
-    size: [0.037, 0.037, 0.078]
-    position: [0.3895, 0.322, 0.139]
-    yaw: 0.57
-    on: table
-    mass: 0.06
-    color: [0.6, 0.6, 0.6, 1]
-    features: [light]
-  - name: obj28
-    shape: box
-    size: [0.035, 0.037, 0.061]
-    position: [0.3545, -0.3145, 0.1305]
-    yaw: 2.86
-    on: table
-    mass: 0.145
-    color: [0.15, 0.65, 0.3, 1]
-    features: [small]
-  - name: obj29
-    shape: cylinder
-    radius: 0.016
-    height: 0.068
-    position: [0.4075, -0.252, 0.134]
-    yaw: 0.565
+    radius: 0.0175
+    height: 0.103
+    position: [0.457, 0.336, 0.1515]
+    yaw: -1.061
     on: table
     mass: 0.195
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small, heavy]
-  - name: obj30
+    color: [0.9, 0.55, 0.2, 1]
+    features: [heavy]
+  - name: obj27
     shape: box
-    size: [0.028, 0.025, 0.068]
-    position: [0.4945, -0.0425, 0.134]
-    yaw: 0.479
+    size: [0.028, 0.029, 0.116]
+    position: [0.391, -0.318, 0.158]
+    yaw: -2.649
     on: table
-    mass: 0.055
+    mass: 0.17
+    color: [0.55, 0.35, 0.75, 1]
+    features: [big, heavy]
+  - name: obj28
+    shape: cylinder
+    radius: 0.0135
+    height: 0.115
+    position: [0.449, -0.306, 0.1575]
+    yaw: -1.121
+    on: table
+    mass: 0.19
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big, heavy]
+  - name: obj29
+    shape: cylinder
+    radius: 0.0185
+    height: 0.111
+    position: [0.4215, 0.1195, 0.1555]
+    yaw: -2.429
+    on: table
+    mass: 0.2
     color: [0.6, 0.6, 0.6, 1]
-    features: [small, light]
+    features: [big, heavy]
+  - name: obj30
+    shape: cylinder
+    radius: 0.0155
+    height: 0.096
+    position: [0.475, 0.163, 0.148]
+    yaw: -1.956
+    on: table
+    mass: 0.05
+    color: [0.2, 0.7, 0.75, 1]
+    features: [light]
 goal:
   - (holding ?arm red)

@@ -1,5 +1,5 @@
-name: clutter_30_s9_v15
-description: "Cluttered table (HTAMP paper, section 8): hold the red target among 30 objects, side grasps only; seed 9, variant 15."
+name: clutter_30_s9_v9
+description: "Cluttered table (HTAMP paper, section 8): hold the red target among 30 objects, side grasps only; seed 9, variant 9."
 table:
   center: [0.46, 0]
   size: [0.6, 1]
@@ -17,293 +17,290 @@ robot:
 movable:
   - name: red
     shape: cylinder
-    radius: 0.0205
-    height: 0.102
-    position: [0.398, -0.027, 0.151]
+    radius: 0.02
+    height: 0.104
+    position: [0.393, -0.024, 0.152]
     yaw: 0
     on: table
     mass: 0.1
     color: [0.9, 0.05, 0.05, 1]
   - name: obj01
-    shape: cylinder
-    radius: 0.016
-    height: 0.091
-    position: [0.463, 0.0195, 0.1455]
-    yaw: 0.622
+    shape: box
+    size: [0.026, 0.035, 0.091]
+    position: [0.46, 0.007, 0.1455]
+    yaw: 0.433
     on: table
-    mass: 0.12
-    color: [0.15, 0.65, 0.3, 1]
+    mass: 0.08
+    color: [0.9, 0.55, 0.2, 1]
+    features: [light]
   - name: obj02
     shape: cylinder
-    radius: 0.0125
-    height: 0.11
-    position: [0.4015, 0.0445, 0.155]
-    yaw: 1.52
+    radius: 0.0175
+    height: 0.113
+    position: [0.411, 0.05, 0.1565]
+    yaw: 1.331
     on: table
-    mass: 0.075
-    color: [0.6, 0.6, 0.6, 1]
-    features: [big, light]
-  - name: obj03
-    shape: box
-    size: [0.029, 0.029, 0.111]
-    position: [0.339, 0.025, 0.1555]
-    yaw: 2.418
-    on: table
-    mass: 0.18
+    mass: 0.135
     color: [0.2, 0.7, 0.75, 1]
-    features: [big, heavy]
-  - name: obj04
+    features: [big]
+  - name: obj03
     shape: cylinder
-    radius: 0.0145
-    height: 0.093
-    position: [0.3225, -0.0405, 0.1465]
-    yaw: -2.968185307
-    on: table
-    mass: 0.16
-    color: [0.6, 0.6, 0.6, 1]
-    features: [small, heavy]
-  - name: obj05
-    shape: box
-    size: [0.033, 0.033, 0.088]
-    position: [0.3595, -0.0975, 0.144]
-    yaw: -2.070185307
-    on: table
-    mass: 0.195
-    color: [0.45, 0.3, 0.2, 1]
-    features: [heavy]
-  - name: obj06
-    shape: box
-    size: [0.025, 0.035, 0.107]
-    position: [0.4265, -0.095, 0.1535]
-    yaw: -1.173185307
-    on: table
-    mass: 0.115
-    color: [0.2, 0.45, 0.85, 1]
-  - name: obj07
-    shape: box
-    size: [0.036, 0.035, 0.106]
-    position: [0.472, -0.048, 0.153]
-    yaw: -0.2751853072
-    on: table
-    mass: 0.175
-    color: [0.6, 0.6, 0.6, 1]
-    features: [heavy]
-  - name: obj08
-    shape: box
-    size: [0.025, 0.037, 0.074]
-    position: [0.427, 0.432, 0.137]
-    yaw: 0.613
-    on: table
-    mass: 0.06
-    color: [0.95, 0.8, 0.15, 1]
-    features: [light]
-  - name: obj09
-    shape: cylinder
-    radius: 0.014
-    height: 0.067
-    position: [0.474, -0.413, 0.1335]
-    yaw: -3.131
-    on: table
-    mass: 0.095
-    color: [0.15, 0.65, 0.3, 1]
-    features: [small]
-  - name: obj10
-    shape: box
-    size: [0.027, 0.031, 0.071]
-    position: [0.5175, 0.451, 0.1355]
-    yaw: 2.4
-    on: table
-    mass: 0.11
-    color: [0.45, 0.3, 0.2, 1]
-  - name: obj11
-    shape: cylinder
-    radius: 0.017
-    height: 0.076
-    position: [0.5215, -0.4275, 0.138]
-    yaw: -0.571
-    on: table
-    mass: 0.085
-    color: [0.15, 0.65, 0.3, 1]
-  - name: obj12
-    shape: box
-    size: [0.039, 0.029, 0.068]
-    position: [0.4755, 0.4305, 0.134]
-    yaw: 2.213
-    on: table
-    mass: 0.175
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj13
-    shape: cylinder
-    radius: 0.0195
-    height: 0.064
-    position: [0.445, -0.449, 0.132]
-    yaw: 2.553
-    on: table
-    mass: 0.2
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj14
-    shape: cylinder
-    radius: 0.0145
-    height: 0.114
-    position: [0.456, 0.218, 0.157]
-    yaw: 1.376
-    on: table
-    mass: 0.155
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj15
-    shape: box
-    size: [0.034, 0.042, 0.062]
-    position: [0.4895, -0.1695, 0.131]
-    yaw: 2.828
-    on: table
-    mass: 0.05
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big, light]
-  - name: obj16
-    shape: cylinder
-    radius: 0.016
-    height: 0.097
-    position: [0.2845, 0.326, 0.1485]
-    yaw: -0.331
-    on: table
-    mass: 0.055
-    color: [0.45, 0.3, 0.2, 1]
-    features: [light]
-  - name: obj17
-    shape: cylinder
-    radius: 0.017
-    height: 0.091
-    position: [0.4525, -0.3225, 0.1455]
-    yaw: 0.996
+    radius: 0.015
+    height: 0.12
+    position: [0.345, 0.038, 0.16]
+    yaw: 2.229
     on: table
     mass: 0.19
-    color: [0.95, 0.8, 0.15, 1]
-    features: [heavy]
-  - name: obj18
-    shape: cylinder
-    radius: 0.0145
-    height: 0.086
-    position: [0.412, 0.2625, 0.143]
-    yaw: 0.23
-    on: table
-    mass: 0.145
     color: [0.2, 0.45, 0.85, 1]
-    features: [small]
-  - name: obj19
-    shape: cylinder
-    radius: 0.0155
-    height: 0.117
-    position: [0.4585, 0.3165, 0.1585]
-    yaw: 2.861
-    on: table
-    mass: 0.12
-    color: [0.15, 0.65, 0.3, 1]
-    features: [big]
-  - name: obj20
+    features: [big, heavy]
+  - name: obj04
     shape: box
-    size: [0.037, 0.035, 0.074]
-    position: [0.3435, 0.127, 0.137]
-    yaw: 0.413
+    size: [0.035, 0.032, 0.108]
+    position: [0.314, -0.023, 0.154]
+    yaw: 3.126
     on: table
-    mass: 0.18
+    mass: 0.16
     color: [0.45, 0.3, 0.2, 1]
     features: [heavy]
-  - name: obj21
+  - name: obj05
     shape: box
-    size: [0.033, 0.034, 0.08]
-    position: [0.3295, -0.324, 0.14]
-    yaw: 1.486
+    size: [0.035, 0.031, 0.118]
+    position: [0.342, -0.086, 0.159]
+    yaw: -2.259185307
     on: table
-    mass: 0.14
-    color: [0.2, 0.45, 0.85, 1]
-  - name: obj22
-    shape: box
-    size: [0.039, 0.028, 0.11]
-    position: [0.2945, 0.2755, 0.155]
-    yaw: -1.476
-    on: table
-    mass: 0.075
+    mass: 0.07
     color: [0.95, 0.8, 0.15, 1]
     features: [big, light]
-  - name: obj23
+  - name: obj06
     shape: box
-    size: [0.042, 0.034, 0.065]
-    position: [0.405, 0.1045, 0.1325]
-    yaw: 2.42
+    size: [0.032, 0.036, 0.092]
+    position: [0.4085, -0.0985, 0.146]
+    yaw: -1.362185307
+    on: table
+    mass: 0.095
+    color: [0.55, 0.35, 0.75, 1]
+  - name: obj07
+    shape: box
+    size: [0.029, 0.033, 0.115]
+    position: [0.461, -0.058, 0.1575]
+    yaw: -0.4641853072
+    on: table
+    mass: 0.07
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big, light]
+  - name: obj08
+    shape: cylinder
+    radius: 0.017
+    height: 0.062
+    position: [0.4765, 0.442, 0.131]
+    yaw: -1.575
+    on: table
+    mass: 0.095
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small]
+  - name: obj09
+    shape: box
+    size: [0.032, 0.036, 0.072]
+    position: [0.4245, -0.4335, 0.136]
+    yaw: 2.659
+    on: table
+    mass: 0.11
+    color: [0.55, 0.35, 0.75, 1]
+  - name: obj10
+    shape: box
+    size: [0.037, 0.034, 0.072]
+    position: [0.43, 0.453, 0.136]
+    yaw: 3.064
+    on: table
+    mass: 0.07
+    color: [0.6, 0.6, 0.6, 1]
+    features: [light]
+  - name: obj11
+    shape: box
+    size: [0.032, 0.038, 0.068]
+    position: [0.509, -0.4485, 0.134]
+    yaw: 0.28
+    on: table
+    mass: 0.105
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big]
+  - name: obj12
+    shape: cylinder
+    radius: 0.0175
+    height: 0.067
+    position: [0.5225, 0.42, 0.1335]
+    yaw: 1.975
+    on: table
+    mass: 0.18
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, heavy]
+  - name: obj13
+    shape: cylinder
+    radius: 0.014
+    height: 0.069
+    position: [0.4695, -0.458, 0.1345]
+    yaw: -1.629
+    on: table
+    mass: 0.165
+    color: [0.9, 0.55, 0.2, 1]
+    features: [small, heavy]
+  - name: obj14
+    shape: box
+    size: [0.026, 0.033, 0.115]
+    position: [0.387, 0.3, 0.1575]
+    yaw: -1.57
+    on: table
+    mass: 0.125
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big]
+  - name: obj15
+    shape: cylinder
+    radius: 0.0155
+    height: 0.094
+    position: [0.4735, 0.0595, 0.147]
+    yaw: -2.668
+    on: table
+    mass: 0.165
+    color: [0.9, 0.55, 0.2, 1]
+    features: [heavy]
+  - name: obj16
+    shape: cylinder
+    radius: 0.014
+    height: 0.079
+    position: [0.39, 0.226, 0.1395]
+    yaw: 1.735
     on: table
     mass: 0.1
     color: [0.2, 0.7, 0.75, 1]
-    features: [big]
-  - name: obj24
-    shape: box
-    size: [0.037, 0.039, 0.068]
-    position: [0.397, -0.3155, 0.134]
-    yaw: -2.219
-    on: table
-    mass: 0.085
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big]
-  - name: obj25
-    shape: cylinder
-    radius: 0.016
-    height: 0.091
-    position: [0.3625, 0.2625, 0.1455]
-    yaw: 0.82
-    on: table
-    mass: 0.075
-    color: [0.45, 0.3, 0.2, 1]
-    features: [light]
-  - name: obj26
-    shape: cylinder
-    radius: 0.016
-    height: 0.065
-    position: [0.472, 0.1715, 0.1325]
-    yaw: 0.889
-    on: table
-    mass: 0.095
-    color: [0.15, 0.65, 0.3, 1]
     features: [small]
-  - name: obj27
-    shape: cylinder
-    radius: 0.02
-    height: 0.105
-    position: [0.4155, -0.19, 0.1525]
-    yaw: -1.233
+  - name: obj17
+    shape: box
+    size: [0.028, 0.033, 0.116]
+    position: [0.4415, 0.1375, 0.158]
+    yaw: -1.624
     on: table
-    mass: 0.085
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big]
-  - name: obj28
-    shape: cylinder
-    radius: 0.016
-    height: 0.061
-    position: [0.3045, 0.226, 0.1305]
-    yaw: -1.302
+    mass: 0.165
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big, heavy]
+  - name: obj18
+    shape: box
+    size: [0.032, 0.036, 0.119]
+    position: [0.404, -0.1625, 0.1595]
+    yaw: -0.346
     on: table
     mass: 0.15
     color: [0.55, 0.35, 0.75, 1]
-    features: [small, heavy]
-  - name: obj29
+    features: [big, heavy]
+  - name: obj19
+    shape: box
+    size: [0.041, 0.033, 0.096]
+    position: [0.359, -0.2925, 0.148]
+    yaw: 2.17
+    on: table
+    mass: 0.155
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big, heavy]
+  - name: obj20
     shape: cylinder
-    radius: 0.021
-    height: 0.09
-    position: [0.3615, 0.1845, 0.145]
-    yaw: 1.803
+    radius: 0.0165
+    height: 0.091
+    position: [0.475, -0.2035, 0.1455]
+    yaw: 1.909
+    on: table
+    mass: 0.195
+    color: [0.2, 0.7, 0.75, 1]
+    features: [heavy]
+  - name: obj21
+    shape: box
+    size: [0.039, 0.029, 0.114]
+    position: [0.3065, 0.3055, 0.157]
+    yaw: -2.786
     on: table
     mass: 0.07
+    color: [0.45, 0.3, 0.2, 1]
+    features: [big, light]
+  - name: obj22
+    shape: box
+    size: [0.03, 0.041, 0.11]
+    position: [0.46, 0.2325, 0.155]
+    yaw: -2.208
+    on: table
+    mass: 0.165
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big, heavy]
+  - name: obj23
+    shape: cylinder
+    radius: 0.0125
+    height: 0.061
+    position: [0.4675, -0.302, 0.1305]
+    yaw: 1.433
+    on: table
+    mass: 0.07
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, light]
+  - name: obj24
+    shape: cylinder
+    radius: 0.0205
+    height: 0.096
+    position: [0.425, -0.335, 0.148]
+    yaw: 3.021
+    on: table
+    mass: 0.075
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big, light]
+  - name: obj25
+    shape: cylinder
+    radius: 0.0205
+    height: 0.068
+    position: [0.328, 0.183, 0.134]
+    yaw: 1.565
+    on: table
+    mass: 0.08
+    color: [0.95, 0.8, 0.15, 1]
+    features: [big, light]
+  - name: obj26
+    shape: box
+    size: [0.038, 0.028, 0.079]
+    position: [0.354, -0.22, 0.1395]
+    yaw: -3.003
+    on: table
+    mass: 0.05
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big, light]
+  - name: obj27
+    shape: box
+    size: [0.035, 0.025, 0.075]
+    position: [0.237, -0.3095, 0.1375]
+    yaw: -1.739
+    on: table
+    mass: 0.115
+    color: [0.55, 0.35, 0.75, 1]
+  - name: obj28
+    shape: box
+    size: [0.03, 0.03, 0.089]
+    position: [0.485, 0.165, 0.1445]
+    yaw: -1.304
+    on: table
+    mass: 0.07
+    color: [0.2, 0.7, 0.75, 1]
+    features: [small, light]
+  - name: obj29
+    shape: box
+    size: [0.037, 0.037, 0.118]
+    position: [0.38, 0.137, 0.159]
+    yaw: 3.053
+    on: table
+    mass: 0.065
     color: [0.55, 0.35, 0.75, 1]
     features: [big, light]
   - name: obj30
     shape: box
-    size: [0.031, 0.027, 0.097]
-    position: [0.4795, -0.2715, 0.1485]
-    yaw: 1.804
+    size: [0.037, 0.037, 0.119]
+    position: [0.455, 0.3285, 0.1595]
+    yaw: 1.581
     on: table
-    mass: 0.195
-    color: [0.6, 0.6, 0.6, 1]
-    features: [heavy]
+    mass: 0.13
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big]
 goal:
   - (holding ?arm red)

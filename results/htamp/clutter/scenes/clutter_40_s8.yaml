@@ -1,5 +1,5 @@
-name: clutter_40_s8_v15
-description: "Cluttered table (HTAMP paper, section 8): hold the red target among 40 objects, side grasps only; seed 8, variant 15."
+name: clutter_40_s8_v2
+description: "Cluttered table (HTAMP paper, section 8): hold the red target among 40 objects, side grasps only; seed 8, variant 2."
 table:
   center: [0.46, 0]
   size: [0.6, 1]
@@ -17,391 +17,381 @@ robot:
 movable:
   - name: red
     shape: cylinder
-    radius: 0.02
-    height: 0.096
-    position: [0.385, 0.007, 0.148]
+    radius: 0.0195
+    height: 0.098
+    position: [0.398, -0.022, 0.149]
     yaw: 0
     on: table
     mass: 0.1
     color: [0.9, 0.05, 0.05, 1]
   - name: obj01
     shape: cylinder
-    radius: 0.0165
-    height: 0.085
-    position: [0.454, 0.0375, 0.1425]
-    yaw: 0.416
-    on: table
-    mass: 0.055
-    color: [0.15, 0.65, 0.3, 1]
-    features: [light]
-  - name: obj02
-    shape: cylinder
-    radius: 0.018
-    height: 0.115
-    position: [0.4045, 0.082, 0.1575]
-    yaw: 1.314
-    on: table
-    mass: 0.105
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big]
-  - name: obj03
-    shape: box
-    size: [0.03, 0.035, 0.091]
-    position: [0.3405, 0.0665, 0.1455]
-    yaw: 2.212
-    on: table
-    mass: 0.165
-    color: [0.9, 0.55, 0.2, 1]
-    features: [heavy]
-  - name: obj04
-    shape: box
-    size: [0.034, 0.033, 0.119]
-    position: [0.311, 0.0095, 0.1595]
-    yaw: 3.109
-    on: table
-    mass: 0.165
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big, heavy]
-  - name: obj05
-    shape: cylinder
-    radius: 0.014
-    height: 0.098
-    position: [0.3395, -0.046, 0.149]
-    yaw: -2.276185307
-    on: table
-    mass: 0.16
-    color: [0.15, 0.65, 0.3, 1]
-    features: [small, heavy]
-  - name: obj06
-    shape: cylinder
-    radius: 0.018
-    height: 0.093
-    position: [0.399, -0.066, 0.1465]
-    yaw: -1.379185307
-    on: table
-    mass: 0.2
-    color: [0.15, 0.65, 0.3, 1]
-    features: [heavy]
-  - name: obj07
-    shape: cylinder
-    radius: 0.0165
-    height: 0.096
-    position: [0.4525, -0.028, 0.148]
-    yaw: -0.4811853072
-    on: table
-    mass: 0.12
-    color: [0.2, 0.45, 0.85, 1]
-  - name: obj08
-    shape: box
-    size: [0.029, 0.031, 0.064]
-    position: [0.465, 0.441, 0.132]
-    yaw: 1.531
-    on: table
-    mass: 0.11
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small]
-  - name: obj09
-    shape: cylinder
-    radius: 0.016
-    height: 0.063
-    position: [0.4595, -0.425, 0.1315]
-    yaw: 1.479
-    on: table
-    mass: 0.19
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small, heavy]
-  - name: obj10
-    shape: box
-    size: [0.031, 0.037, 0.068]
-    position: [0.515, 0.436, 0.134]
-    yaw: -1.763
-    on: table
-    mass: 0.19
-    color: [0.2, 0.45, 0.85, 1]
-    features: [small, heavy]
-  - name: obj11
-    shape: cylinder
-    radius: 0.0165
-    height: 0.078
-    position: [0.5085, -0.429, 0.139]
-    yaw: 1.81
-    on: table
-    mass: 0.195
-    color: [0.15, 0.65, 0.3, 1]
-    features: [heavy]
-  - name: obj12
-    shape: cylinder
-    radius: 0.0155
-    height: 0.07
-    position: [0.4155, 0.456, 0.135]
-    yaw: 3.14
-    on: table
-    mass: 0.055
-    color: [0.55, 0.35, 0.75, 1]
-    features: [small, light]
-  - name: obj13
-    shape: box
-    size: [0.026, 0.042, 0.062]
-    position: [0.428, -0.451, 0.131]
-    yaw: -2.249
-    on: table
-    mass: 0.155
-    color: [0.2, 0.7, 0.75, 1]
-    features: [big, heavy]
-  - name: obj14
-    shape: cylinder
-    radius: 0.018
-    height: 0.08
-    position: [0.469, -0.2135, 0.14]
-    yaw: -0.317
-    on: table
-    mass: 0.18
-    color: [0.15, 0.65, 0.3, 1]
-    features: [heavy]
-  - name: obj15
-    shape: cylinder
-    radius: 0.015
-    height: 0.077
-    position: [0.439, 0.205, 0.1385]
-    yaw: -2.155
-    on: table
-    mass: 0.1
-    color: [0.55, 0.35, 0.75, 1]
-    features: [small]
-  - name: obj16
-    shape: cylinder
-    radius: 0.0195
-    height: 0.117
-    position: [0.485, -0.1375, 0.1585]
-    yaw: 0.295
-    on: table
-    mass: 0.19
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big, heavy]
-  - name: obj17
-    shape: cylinder
-    radius: 0.013
-    height: 0.102
-    position: [0.4855, -0.294, 0.151]
-    yaw: -2.928
-    on: table
-    mass: 0.13
-    color: [0.15, 0.65, 0.3, 1]
-    features: [small]
-  - name: obj18
-    shape: box
-    size: [0.031, 0.034, 0.12]
-    position: [0.363, -0.143, 0.16]
-    yaw: -0.232
-    on: table
-    mass: 0.095
-    color: [0.2, 0.7, 0.75, 1]
-    features: [big]
-  - name: obj19
-    shape: cylinder
-    radius: 0.016
-    height: 0.083
-    position: [0.451, -0.261, 0.1415]
-    yaw: 1.428
-    on: table
-    mass: 0.175
-    color: [0.45, 0.3, 0.2, 1]
-    features: [heavy]
-  - name: obj20
-    shape: cylinder
-    radius: 0.0195
-    height: 0.087
-    position: [0.349, 0.201, 0.1435]
-    yaw: -1.678
-    on: table
-    mass: 0.08
-    color: [0.45, 0.3, 0.2, 1]
-    features: [big, light]
-  - name: obj21
-    shape: box
-    size: [0.038, 0.03, 0.107]
-    position: [0.459, 0.113, 0.1535]
-    yaw: 0.068
-    on: table
-    mass: 0.09
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big]
-  - name: obj22
-    shape: box
-    size: [0.028, 0.037, 0.11]
-    position: [0.416, -0.1305, 0.155]
-    yaw: 2.037
-    on: table
-    mass: 0.15
-    color: [0.9, 0.55, 0.2, 1]
-    features: [big, heavy]
-  - name: obj23
-    shape: box
-    size: [0.031, 0.034, 0.062]
-    position: [0.425, 0.302, 0.131]
-    yaw: 1.589
-    on: table
-    mass: 0.17
-    color: [0.6, 0.6, 0.6, 1]
-    features: [small, heavy]
-  - name: obj24
-    shape: box
-    size: [0.041, 0.026, 0.098]
-    position: [0.3515, -0.335, 0.149]
-    yaw: 1.344
-    on: table
-    mass: 0.18
-    color: [0.95, 0.8, 0.15, 1]
-    features: [big, heavy]
-  - name: obj25
-    shape: cylinder
     radius: 0.0175
-    height: 0.117
-    position: [0.315, 0.3295, 0.1585]
-    yaw: -1.173
+    height: 0.087
+    position: [0.471, 0.013, 0.1435]
+    yaw: 0.445
     on: table
-    mass: 0.12
-    color: [0.55, 0.35, 0.75, 1]
-    features: [big]
-  - name: obj26
+    mass: 0.14
+    color: [0.6, 0.6, 0.6, 1]
+  - name: obj02
     shape: box
-    size: [0.042, 0.025, 0.075]
-    position: [0.2905, -0.223, 0.1375]
-    yaw: -0.43
-    on: table
-    mass: 0.2
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj27
-    shape: cylinder
-    radius: 0.0195
-    height: 0.07
-    position: [0.3065, -0.308, 0.135]
-    yaw: -1.347
-    on: table
-    mass: 0.2
-    color: [0.9, 0.55, 0.2, 1]
-    features: [big, heavy]
-  - name: obj28
-    shape: cylinder
-    radius: 0.017
-    height: 0.083
-    position: [0.4415, -0.3085, 0.1415]
-    yaw: -0.514
+    size: [0.028, 0.035, 0.113]
+    position: [0.4155, 0.053, 0.1565]
+    yaw: 1.343
     on: table
     mass: 0.135
-    color: [0.2, 0.7, 0.75, 1]
-  - name: obj29
+    color: [0.45, 0.3, 0.2, 1]
+    features: [big]
+  - name: obj03
+    shape: cylinder
+    radius: 0.0145
+    height: 0.094
+    position: [0.351, 0.037, 0.147]
+    yaw: 2.241
+    on: table
+    mass: 0.125
+    color: [0.95, 0.8, 0.15, 1]
+    features: [small]
+  - name: obj04
     shape: box
-    size: [0.03, 0.034, 0.083]
-    position: [0.3885, 0.1295, 0.1415]
-    yaw: 3.099
+    size: [0.026, 0.035, 0.116]
+    position: [0.321, -0.0215, 0.158]
+    yaw: 3.138
     on: table
     mass: 0.145
     color: [0.2, 0.45, 0.85, 1]
-  - name: obj30
+    features: [big]
+  - name: obj05
     shape: box
-    size: [0.025, 0.026, 0.079]
-    position: [0.3285, -0.18, 0.1395]
-    yaw: 1.469
+    size: [0.035, 0.035, 0.093]
+    position: [0.3505, -0.081, 0.1465]
+    yaw: -2.247185307
     on: table
-    mass: 0.075
-    color: [0.9, 0.55, 0.2, 1]
-    features: [small, light]
-  - name: obj31
-    shape: cylinder
-    radius: 0.014
-    height: 0.119
-    position: [0.4065, 0.247, 0.1595]
-    yaw: 1.37
-    on: table
-    mass: 0.075
-    color: [0.15, 0.65, 0.3, 1]
-    features: [big, light]
-  - name: obj32
-    shape: cylinder
-    radius: 0.0165
-    height: 0.07
-    position: [0.3965, -0.2125, 0.135]
-    yaw: 0.496
-    on: table
-    mass: 0.11
-    color: [0.45, 0.3, 0.2, 1]
-    features: [small]
-  - name: obj33
+    mass: 0.09
+    color: [0.95, 0.8, 0.15, 1]
+  - name: obj06
     shape: box
-    size: [0.03, 0.03, 0.111]
-    position: [0.244, -0.289, 0.1555]
-    yaw: -3.055
-    on: table
-    mass: 0.07
-    color: [0.9, 0.55, 0.2, 1]
-    features: [big, light]
-  - name: obj34
-    shape: cylinder
-    radius: 0.0175
-    height: 0.118
-    position: [0.2975, 0.278, 0.159]
-    yaw: -2.447
+    size: [0.031, 0.032, 0.117]
+    position: [0.4145, -0.095, 0.1585]
+    yaw: -1.350185307
     on: table
     mass: 0.195
     color: [0.2, 0.45, 0.85, 1]
     features: [big, heavy]
-  - name: obj35
+  - name: obj07
     shape: box
-    size: [0.029, 0.041, 0.116]
-    position: [0.381, -0.2665, 0.158]
-    yaw: 1.186
+    size: [0.034, 0.03, 0.112]
+    position: [0.4675, -0.0555, 0.156]
+    yaw: -0.4521853072
     on: table
     mass: 0.055
-    color: [0.45, 0.3, 0.2, 1]
+    color: [0.55, 0.35, 0.75, 1]
     features: [big, light]
-  - name: obj36
-    shape: cylinder
-    radius: 0.0205
-    height: 0.11
-    position: [0.397, -0.333, 0.155]
-    yaw: 0.054
-    on: table
-    mass: 0.19
-    color: [0.2, 0.45, 0.85, 1]
-    features: [big, heavy]
-  - name: obj37
+  - name: obj08
     shape: box
-    size: [0.027, 0.028, 0.118]
-    position: [0.499, -0.0305, 0.159]
-    yaw: -2.355
+    size: [0.034, 0.036, 0.065]
+    position: [0.4715, 0.4485, 0.1325]
+    yaw: 1.417
     on: table
-    mass: 0.175
+    mass: 0.15
+    color: [0.15, 0.65, 0.3, 1]
+    features: [small, heavy]
+  - name: obj09
+    shape: box
+    size: [0.035, 0.035, 0.068]
+    position: [0.465, -0.4405, 0.134]
+    yaw: 2.31
+    on: table
+    mass: 0.065
+    color: [0.55, 0.35, 0.75, 1]
+    features: [small, light]
+  - name: obj10
+    shape: cylinder
+    radius: 0.019
+    height: 0.067
+    position: [0.5205, 0.4455, 0.1335]
+    yaw: -2.836
+    on: table
+    mass: 0.135
     color: [0.95, 0.8, 0.15, 1]
+    features: [big]
+  - name: obj11
+    shape: box
+    size: [0.025, 0.025, 0.065]
+    position: [0.5175, -0.446, 0.1325]
+    yaw: 1.246
+    on: table
+    mass: 0.08
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, light]
+  - name: obj12
+    shape: cylinder
+    radius: 0.0125
+    height: 0.071
+    position: [0.4285, 0.432, 0.1355]
+    yaw: -1.675
+    on: table
+    mass: 0.075
+    color: [0.9, 0.55, 0.2, 1]
+    features: [small, light]
+  - name: obj13
+    shape: box
+    size: [0.04, 0.026, 0.079]
+    position: [0.417, -0.4265, 0.1395]
+    yaw: 1.441
+    on: table
+    mass: 0.18
+    color: [0.55, 0.35, 0.75, 1]
     features: [big, heavy]
-  - name: obj38
+  - name: obj14
+    shape: cylinder
+    radius: 0.0145
+    height: 0.1
+    position: [0.4615, 0.1715, 0.15]
+    yaw: 2.947
+    on: table
+    mass: 0.135
+    color: [0.2, 0.45, 0.85, 1]
+    features: [small]
+  - name: obj15
+    shape: box
+    size: [0.04, 0.039, 0.111]
+    position: [0.3115, -0.3205, 0.1555]
+    yaw: -0.753
+    on: table
+    mass: 0.105
+    color: [0.55, 0.35, 0.75, 1]
+    features: [big]
+  - name: obj16
+    shape: cylinder
+    radius: 0.0165
+    height: 0.095
+    position: [0.4605, -0.2345, 0.1475]
+    yaw: -0.875
+    on: table
+    mass: 0.105
+    color: [0.9, 0.55, 0.2, 1]
+  - name: obj17
+    shape: box
+    size: [0.031, 0.03, 0.092]
+    position: [0.413, 0.2305, 0.146]
+    yaw: 0.509
+    on: table
+    mass: 0.055
+    color: [0.95, 0.8, 0.15, 1]
+    features: [light]
+  - name: obj18
+    shape: cylinder
+    radius: 0.0165
+    height: 0.067
+    position: [0.493, -0.3155, 0.1335]
+    yaw: 1.654
+    on: table
+    mass: 0.115
+    color: [0.95, 0.8, 0.15, 1]
+    features: [small]
+  - name: obj19
     shape: cylinder
     radius: 0.0195
-    height: 0.071
-    position: [0.4885, 0.269, 0.1355]
-    yaw: 1.652
+    height: 0.078
+    position: [0.483, -0.1785, 0.139]
+    yaw: -3.018
     on: table
-    mass: 0.1
-    color: [0.45, 0.3, 0.2, 1]
+    mass: 0.09
+    color: [0.95, 0.8, 0.15, 1]
     features: [big]
+  - name: obj20
+    shape: cylinder
+    radius: 0.015
+    height: 0.097
+    position: [0.4975, -0.2635, 0.1485]
+    yaw: 0.33
+    on: table
+    mass: 0.16
+    color: [0.45, 0.3, 0.2, 1]
+    features: [small, heavy]
+  - name: obj21
+    shape: cylinder
+    radius: 0.0205
+    height: 0.109
+    position: [0.4205, -0.3165, 0.1545]
+    yaw: 0.407
+    on: table
+    mass: 0.105
+    color: [0.2, 0.7, 0.75, 1]
+    features: [big]
+  - name: obj22
+    shape: box
+    size: [0.036, 0.039, 0.069]
+    position: [0.4835, 0.249, 0.1345]
+    yaw: 0.514
+    on: table
+    mass: 0.115
+    color: [0.95, 0.8, 0.15, 1]
+    features: [big]
+  - name: obj23
+    shape: box
+    size: [0.028, 0.027, 0.091]
+    position: [0.252, 0.282, 0.1455]
+    yaw: 2.599
+    on: table
+    mass: 0.13
+    color: [0.55, 0.35, 0.75, 1]
+    features: [small]
+  - name: obj24
+    shape: box
+    size: [0.028, 0.029, 0.085]
+    position: [0.4205, -0.207, 0.1425]
+    yaw: 1.132
+    on: table
+    mass: 0.195
+    color: [0.9, 0.55, 0.2, 1]
+    features: [small, heavy]
+  - name: obj25
+    shape: cylinder
+    radius: 0.0145
+    height: 0.093
+    position: [0.4945, 0.1475, 0.1465]
+    yaw: 0.702
+    on: table
+    mass: 0.145
+    color: [0.2, 0.7, 0.75, 1]
+    features: [small]
+  - name: obj26
+    shape: box
+    size: [0.035, 0.027, 0.106]
+    position: [0.322, 0.302, 0.153]
+    yaw: 2.843
+    on: table
+    mass: 0.13
+    color: [0.95, 0.8, 0.15, 1]
+  - name: obj27
+    shape: box
+    size: [0.035, 0.029, 0.115]
+    position: [0.359, -0.223, 0.1575]
+    yaw: -1.063
+    on: table
+    mass: 0.11
+    color: [0.55, 0.35, 0.75, 1]
+    features: [big]
+  - name: obj28
+    shape: box
+    size: [0.037, 0.029, 0.117]
+    position: [0.311, 0.2105, 0.1585]
+    yaw: 0.878
+    on: table
+    mass: 0.06
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big, light]
+  - name: obj29
+    shape: cylinder
+    radius: 0.0155
+    height: 0.08
+    position: [0.372, 0.283, 0.14]
+    yaw: -1.179
+    on: table
+    mass: 0.185
+    color: [0.6, 0.6, 0.6, 1]
+    features: [heavy]
+  - name: obj30
+    shape: box
+    size: [0.042, 0.042, 0.099]
+    position: [0.408, 0.1745, 0.1495]
+    yaw: -2.72
+    on: table
+    mass: 0.2
+    color: [0.9, 0.55, 0.2, 1]
+    features: [big, heavy]
+  - name: obj31
+    shape: box
+    size: [0.042, 0.026, 0.109]
+    position: [0.382, -0.263, 0.1545]
+    yaw: 0.81
+    on: table
+    mass: 0.15
+    color: [0.55, 0.35, 0.75, 1]
+    features: [big, heavy]
+  - name: obj32
+    shape: box
+    size: [0.029, 0.03, 0.105]
+    position: [0.371, 0.337, 0.1525]
+    yaw: 0.484
+    on: table
+    mass: 0.095
+    color: [0.9, 0.55, 0.2, 1]
+    features: [small]
+  - name: obj33
+    shape: box
+    size: [0.039, 0.037, 0.076]
+    position: [0.455, 0.0945, 0.138]
+    yaw: 1.995
+    on: table
+    mass: 0.09
+    color: [0.6, 0.6, 0.6, 1]
+    features: [big]
+  - name: obj34
+    shape: cylinder
+    radius: 0.018
+    height: 0.12
+    position: [0.431, 0.3275, 0.16]
+    yaw: 2.504
+    on: table
+    mass: 0.115
+    color: [0.95, 0.8, 0.15, 1]
+    features: [big]
+  - name: obj35
+    shape: cylinder
+    radius: 0.014
+    height: 0.107
+    position: [0.3835, 0.126, 0.1535]
+    yaw: 2.633
+    on: table
+    mass: 0.18
+    color: [0.6, 0.6, 0.6, 1]
+    features: [small, heavy]
+  - name: obj36
+    shape: box
+    size: [0.042, 0.037, 0.107]
+    position: [0.263, 0.332, 0.1535]
+    yaw: 0.839
+    on: table
+    mass: 0.19
+    color: [0.45, 0.3, 0.2, 1]
+    features: [big, heavy]
+  - name: obj37
+    shape: cylinder
+    radius: 0.017
+    height: 0.083
+    position: [0.329, -0.2665, 0.1415]
+    yaw: -1.718
+    on: table
+    mass: 0.105
+    color: [0.55, 0.35, 0.75, 1]
+  - name: obj38
+    shape: box
+    size: [0.03, 0.035, 0.087]
+    position: [0.409, -0.153, 0.1435]
+    yaw: 0.348
+    on: table
+    mass: 0.14
+    color: [0.55, 0.35, 0.75, 1]
   - name: obj39
     shape: box
-    size: [0.028, 0.042, 0.102]
-    position: [0.3465, 0.2525, 0.151]
-    yaw: 1.114
+    size: [0.029, 0.04, 0.089]
+    position: [0.4525, -0.126, 0.1445]
+    yaw: -0.61
     on: table
-    mass: 0.05
-    color: [0.45, 0.3, 0.2, 1]
-    features: [big, light]
+    mass: 0.085
+    color: [0.15, 0.65, 0.3, 1]
+    features: [big]
   - name: obj40
     shape: box
-    size: [0.034, 0.032, 0.091]
-    position: [0.475, 0.1565, 0.1455]
-    yaw: -0.167
+    size: [0.038, 0.041, 0.117]
+    position: [0.349, 0.1715, 0.1585]
+    yaw: 3.069
     on: table
-    mass: 0.155
-    color: [0.95, 0.8, 0.15, 1]
-    features: [heavy]
+    mass: 0.12
+    color: [0.55, 0.35, 0.75, 1]
+    features: [big]
 goal:
   - (holding ?arm red)
