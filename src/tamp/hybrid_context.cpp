@@ -41,7 +41,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
       for (double back = 0; back <= params_.keep_out_corridor + 1e-9; back += 0.5 * params_.keep_out_radius)
         r.keep_out.emplace_back(c - Eigen::Vector2d(back, 0), params_.keep_out_radius);
     for (const Eigen::Vector2d& c : in_the_way_) r.keep_out.emplace_back(c, params_.in_the_way_radius);
-    // Off the fixed objects (a shelf, a wall, a tray) standing on the table and the arm's way to them.
+    // Off the fixed objects (a shelf, a wall, a tray) on the table, with room left beside them for the arm.
     for (const scene::FixedObject& f : problem_.fixed)
       r.keep_out.emplace_back(f.pose.translation().head<2>(), 0.5 * f.size.head<2>().norm() + params_.fixed_keep_out);
   }
