@@ -15,6 +15,9 @@ SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem
     if (l.predicate == scene::Literal::Predicate::Holding)
       if (const scene::MovableObject* m = problem.find_movable(l.args.at(1)))
         keep_out_.push_back(m->pose.translation().head<2>());
+  // Away slots stay off the fixed objects (a shelf, a wall, a tray), with room left beside them for the arm.
+  for (const scene::FixedObject& f : problem.fixed)
+    fixed_keep_out_.emplace_back(f.pose.translation().head<2>(), 0.5 * f.size.head<2>().norm() + params.fixed_keep_out);
 }
 
 reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed,
@@ -41,9 +44,7 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
       for (double back = 0; back <= params_.keep_out_corridor + 1e-9; back += 0.5 * params_.keep_out_radius)
         r.keep_out.emplace_back(c - Eigen::Vector2d(back, 0), params_.keep_out_radius);
     for (const Eigen::Vector2d& c : in_the_way_) r.keep_out.emplace_back(c, params_.in_the_way_radius);
-    // Off the fixed objects (a shelf, a wall, a tray) on the table, with room left beside them for the arm.
-    for (const scene::FixedObject& f : problem_.fixed)
-      r.keep_out.emplace_back(f.pose.translation().head<2>(), 0.5 * f.size.head<2>().norm() + params_.fixed_keep_out);
+    r.keep_out.insert(r.keep_out.end(), fixed_keep_out_.begin(), fixed_keep_out_.end());
   }
   r.gap = params_.gap;
   r.samples = params_.samples;

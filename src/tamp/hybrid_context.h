@@ -79,6 +79,7 @@ class SlotTable {
   SlotPoses poses_;
   StackingRules rules_;  // after poses_, which it reads
   std::vector<Eigen::Vector2d> keep_out_;
+  std::vector<std::pair<Eigen::Vector2d, double>> fixed_keep_out_;  // discs around the fixed objects
   std::vector<Eigen::Vector2d> in_the_way_;  // spots of away slots found in the way (forget_in_the_way)
   std::map<std::pair<int, int>, int> rounds_;
   uint64_t salt_ = 0;
