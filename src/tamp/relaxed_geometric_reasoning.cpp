@@ -48,10 +48,13 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     if (!p.ok) continue;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
-    if (ctx.log)
-      std::fprintf(ctx.log, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu (at the pick %zu)\n",
+    if (ctx.log) {
+      std::string names;
+      for (const std::string& b : t.blockers) names += " " + b;
+      std::fprintf(ctx.log, "  slot %s/%d attempt %d at %.3f %.3f: transfer ok %d kinematic %d blockers %zu%s (at the pick %zu)\n",
                    ctx.problem.movable[object].name.c_str(), slot, attempt, p.pose.translation().x(),
-                   p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size(), t.pick_blockers.size());
+                   p.pose.translation().y(), t.ok, t.kinematic, t.blockers.size(), names.c_str(), t.pick_blockers.size());
+    }
     if (t.ok) {
       ctx.slots.assign(object, slot, p.pose);
       return t.grasp;

@@ -106,7 +106,10 @@ void StackingRules::constrain_by_regions(int object, int slot, int arm, reasonin
 
 // Packed: the region's long side is cut into `capacity` cells, one object each; the slot goes into the
 // first cell where no other object has a slot standing directly (so the capacity holds and the first
-// objects leave room for the others).
+// objects leave room for the others). Across the cells the object stands in the middle (kPackedPlay):
+// sampled anywhere, a box in a tray 16 mm wider than it may end a fraction of a millimetre from a wall,
+// where the few millimetres a hand-over adds to the grasp tip it onto the wall. Along them the slack is
+// left to the samples: the fingers of a grasp closing along the cells need it between the objects.
 void StackingRules::pack(const scene::Region& region, int object, reasoning::PlacementRequest& r) const {
   r.gap = std::min(r.gap, kPackedGap);
   const int axis = region.size.x() >= region.size.y() ? 0 : 1;
@@ -133,6 +136,9 @@ void StackingRules::pack(const scene::Region& region, int object, reasoning::Pla
     r.center = (region.pose * offset).head<2>();
     r.size = cell;
     r.samples = samples;
+    r.target = r.center;
+    r.target_play = 0.5 * cell;
+    r.target_play[1 - axis] = std::min(r.target_play[1 - axis], kPackedPlay);
     break;
   }
 }

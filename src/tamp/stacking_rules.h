@@ -21,6 +21,7 @@
 namespace htamp::tamp {
 
 constexpr double kPackedGap = 0.004;  // m between slots in a region with a capacity (tray surface)
+constexpr double kPackedPlay = 0.0015;  // m a packed slot's centre strays from the middle across the cells
 
 class StackingRules {
  public:

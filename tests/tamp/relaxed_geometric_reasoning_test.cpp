@@ -1,7 +1,8 @@
 // Alg. 1 (tamp/relaxed_geometric_reasoning.h) through the heuristic that runs it (Alg. 2): a goal region
 // with no room for the object gives Infeas(Pos, o); a goal region with room that no arm can carry the
 // object to gives UnReach(arm, Q). And the slot table (tamp/hybrid_context.h): an OnTop slot follows its
-// bottom, and every other object's slots are occupants of a placement request.
+// bottom, every other object's slots are occupants of a placement request, and a slot in a packed region
+// (the tray) stands in the middle across it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "scene/problem_yaml.h"
 #include "script/pick_place.h"
 #include "tamp/htamp_planner.h"
+#include "tamp/stacking_symbols.h"
 
 namespace htamp::tamp {
 namespace {
@@ -85,6 +87,38 @@ TEST(SlotTable, AnOnTopSlotFollowsItsBottomAndOtherSlotsAreOccupants) {
   const reasoning::PlacementRequest r = slots.request(a, a_other, 1, 7);
   EXPECT_TRUE(std::any_of(r.occupied.begin(), r.occupied.end(),
                           [&](const auto& o) { return o.name == p.movable[b].name; }));
+}
+
+// The tray holds two objects side by side along its long side (y); across it (x) A's footprint leaves
+// 8 mm to each wall. Sampled anywhere, A could stand a fraction of a millimetre from a wall, where the
+// millimetres physics adds to a hand-over tip it onto the wall: every sample keeps nearly all 8 mm.
+TEST(SlotTable, APackedSlotStandsInTheMiddleAcrossTheTray) {
+  const scene::Problem p = scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml");
+  SymbolicOptions so;
+  so.region_reach = goal_region_reach(p, yumi());
+  const SymbolicTask sym = build_symbolic_task(p, arm_reach(p, yumi(), reasoning::MotionParams{}), so);
+  const TaskGeometry g(sym);
+  SlotTable slots(g, p, SlotParams{});
+  const scene::Region& tray = *p.find_region("tray");
+  const scene::MovableObject& box = *p.find_movable("A");
+  const int a = static_cast<int>(&box - p.movable.data());
+  int goal = -1;
+  for (size_t k = 0; k < sym.objects[a].slots.size(); ++k)
+    if (sym.objects[a].slots[k].kind == Slot::Kind::Goal && sym.objects[a].slots[k].region == "tray") goal = static_cast<int>(k);
+  ASSERT_GE(goal, 0);
+  const double wall_room = 0.5 * (tray.size.x() - box.size.x());  // 8 mm
+  int sampled = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const reasoning::PlacementRequest r = slots.request(a, goal, 0, seed);
+    const reasoning::PlacementResult at = reasoning::sample_placement(box, box.pose, r);
+    if (!at.ok) continue;
+    ++sampled;
+    const Eigen::Vector3d local = tray.pose.inverse() * at.pose.translation();
+    EXPECT_TRUE(scene::footprint_inside(scene::solid_at(box, at.pose), tray.pose, tray.size, 1e-9));
+    EXPECT_GE(wall_room - std::abs(local.x()), wall_room - kPackedPlay - 1e-9) << "seed " << seed;
+    EXPECT_LE(std::abs(local.x()), kPackedPlay + 1e-9) << "seed " << seed;
+  }
+  EXPECT_EQ(sampled, 20);
 }
 
 }  // namespace
