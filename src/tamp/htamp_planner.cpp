@@ -13,6 +13,7 @@
 #include "task/ff_heuristic.h"
 #include "task/enforced_hill_climbing.h"
 #include "task/ff_planner.h"
+#include "task/plan_loops.h"
 #include "task/successor.h"
 
 namespace htamp::tamp {
@@ -179,9 +180,12 @@ TrialEnd run_trial(const TrialSetting& t, int trial, reasoning::Reasoner& reason
     return TrialEnd::SearchFailed;
   }
 
-  // Replay the plan through the validator's records: the hybrid plan.
+  // Replay the plan through the validator's records: the hybrid plan. Without its loops: a Move an arm
+  // takes and retreats from at once can only graze (clutter-35 scene 1: such a retreat pushed obj04 12 mm,
+  // and the later pick hit it); the states left are the plan's, whose motions the validator recorded.
   std::vector<std::string> names;
-  std::optional<plan::HybridPlan> plan = replay_hybrid_plan(t.problem, t.task, validator, start, search.plan, &names);
+  std::optional<plan::HybridPlan> plan =
+      replay_hybrid_plan(t.problem, t.task, validator, start, task::without_loops(t.task, start, search.plan), &names);
   if (!plan) {
     result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
     return TrialEnd::NoMotions;

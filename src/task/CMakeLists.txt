@@ -20,6 +20,7 @@ add_library(htamp_task STATIC
   reasonable_orderings.cpp
   ff_planner.cpp
   plan_validator.cpp
+  plan_loops.cpp
   solve.cpp)
 target_link_libraries(htamp_task PUBLIC htamp_pddl htamp_core)
 target_include_directories(htamp_task PUBLIC ${PROJECT_SOURCE_DIR}/src)

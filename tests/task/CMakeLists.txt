@@ -7,7 +7,8 @@ add_executable(task_test
   h2_pruning_test.cpp
   tabletop_test.cpp
   orderings_test.cpp
-  pattern_dead_ends_test.cpp)
+  pattern_dead_ends_test.cpp
+  plan_loops_test.cpp)
 target_link_libraries(task_test PRIVATE htamp_task GTest::gtest_main)
 target_compile_definitions(task_test PRIVATE
   HTAMP_PDDL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/pddl/data"
