@@ -109,7 +109,7 @@ void StackingRules::constrain_by_regions(int object, int slot, int arm, reasonin
 // objects leave room for the others). Across the cells the object stands in the middle (kPackedPlay):
 // sampled anywhere, a box in a tray 16 mm wider than it may end a fraction of a millimetre from a wall,
 // where the few millimetres a hand-over adds to the grasp tip it onto the wall. Along them the slack is
-// left to the samples: the fingers of a grasp closing along the cells need it between the objects.
+// left to the samples: the hand placing an object beside one already there needs it between them.
 void StackingRules::pack(const scene::Region& region, int object, reasoning::PlacementRequest& r) const {
   r.gap = std::min(r.gap, kPackedGap);
   const int axis = region.size.x() >= region.size.y() ? 0 : 1;
