@@ -21,10 +21,9 @@ PlacementResult sample_placement(const scene::MovableObject& object, const scene
   rect.translation() = Eigen::Vector3d(r.center.x(), r.center.y(), r.surface_z);
   for (int i = 0; i < r.samples; ++i) {
     scene::Pose p = current;
-    const Eigen::Vector2d mid = r.target ? *r.target : r.center;
-    const Eigen::Vector2d half = r.target ? r.target_play : Eigen::Vector2d(0.5 * r.size);
-    p.translation() = Eigen::Vector3d(rng.uniform(mid.x() - half.x(), mid.x() + half.x()),
-                                      rng.uniform(mid.y() - half.y(), mid.y() + half.y()),
+    const Eigen::Vector2d half = 0.5 * r.sample_size.value_or(r.size);
+    p.translation() = Eigen::Vector3d(rng.uniform(r.center.x() - half.x(), r.center.x() + half.x()),
+                                      rng.uniform(r.center.y() - half.y(), r.center.y() + half.y()),
                                       r.surface_z + 0.5 * object.height());
     if (r.yaw_pivot) {
       const Eigen::Vector2d from = current.translation().head<2>() - *r.yaw_pivot;

@@ -46,10 +46,9 @@ struct PlacementRequest {
   // without driving every object to the region's far corners.
   bool most_clearance = false;
   double enough_clearance = 0.06;  // m
-  // When set, sample centres are drawn within target_play (m, per world axis) of this point instead of over
-  // the whole rectangle, which still bounds the footprint (a packed region: centred across its cells).
-  std::optional<Eigen::Vector2d> target;
-  Eigen::Vector2d target_play = Eigen::Vector2d::Zero();
+  // When set, sample centres are drawn over a rectangle of this size around `center` instead of over the
+  // whole rectangle, which still bounds the footprint (a packed region: centred across its cells).
+  std::optional<Eigen::Vector2d> sample_size;
 };
 
 struct PlacementResult {

@@ -53,17 +53,16 @@ class TrialReasoners {
   LemmaStore& lemmas() { return *lemmas_; }
 
   // The current reasoner's trial failed its search: the next trial gets a new one. A search refused at
-  // its start state before any place was asked for failed on the picks at the objects' own poses, which
-  // a new seed changes only through IK restarts: after two of them the trials fall back to the smaller
-  // clearance at once instead of after half of them (clutter-40 spent 10 identical trials there).
-  void search_failed(bool at_start_without_places) {
+  // its start state before the reasoner was asked for any place failed on the picks at the objects' own
+  // poses, which a new seed changes only through IK restarts: after two of them the trials fall back to
+  // the smaller clearance at once instead of after half of them (clutter-40 spent 10 identical trials there).
+  void search_failed(bool refused_at_start) {
+    const bool without_places = current_->stats().place_queries == 0;
     retire();
     ++failed_searches_;
-    if (at_start_without_places && ++start_failures_ >= 2)
+    if (refused_at_start && without_places && ++start_failures_ >= 2)
       failed_searches_ = std::max(failed_searches_, (options_.max_trials + 1) / 2);
   }
-  // The current reasoner's trial asked for no place yet.
-  bool asked_no_place() const { return current_ && current_->stats().place_queries == 0; }
 
   // Retires the current reasoner and writes the totals of all into `result`.
   void report(HtampResult& result) {
@@ -259,7 +258,7 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
     const long evaluated = result.evaluated;
     const TrialEnd end = run_trial(setting, trial, reasoners.reasoner(), reasoners.lemmas(), result);
     if (end == TrialEnd::SearchFailed)
-      reasoners.search_failed(result.evaluated - evaluated <= 1 && reasoners.asked_no_place());
+      reasoners.search_failed(result.evaluated - evaluated <= 1);
     if (end == TrialEnd::Solved || end == TrialEnd::Timeout) break;
   }
   reasoners.report(result);

@@ -136,9 +136,8 @@ void StackingRules::pack(const scene::Region& region, int object, reasoning::Pla
     r.center = (region.pose * offset).head<2>();
     r.size = cell;
     r.samples = samples;
-    r.target = r.center;
-    r.target_play = 0.5 * cell;
-    r.target_play[1 - axis] = std::min(r.target_play[1 - axis], kPackedPlay);
+    r.sample_size = cell;
+    (*r.sample_size)[1 - axis] = std::min(cell[1 - axis], 2 * kPackedPlay);
     break;
   }
 }
