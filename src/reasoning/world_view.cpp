@@ -65,6 +65,17 @@ ArmConfig home_config(Arm arm) {
   return to_config(arm == Arm::Left ? geometry::yumi::kHomeLeft : geometry::yumi::kHomeRight);
 }
 
+bool other_arm_home(const WorldView& w, Arm arm) {
+  const Arm other = geometry::other_arm(arm);
+  return w.arm[geometry::arm_index(other)] == home_config(other);
+}
+
+WorldView with_other_arm_home(WorldView w, Arm arm) {
+  const Arm other = geometry::other_arm(arm);
+  w.arm[geometry::arm_index(other)] = home_config(other);
+  return w;
+}
+
 WorldView initial_world(const scene::Problem& problem) {
   WorldView w;
   for (const scene::MovableObject& m : problem.movable) {

@@ -44,4 +44,9 @@ void apply_world(const WorldView& view, const scene::Problem& problem, scene::Co
 ArmConfig to_config(const std::array<double, 7>& q);
 ArmConfig home_config(Arm arm);
 
+// `arm`'s other arm at home in `w`, and the world as it is once that arm has gone home: a query that fails
+// only where the other arm stands says nothing lasting about `arm` (the other arm moves away).
+bool other_arm_home(const WorldView& w, Arm arm);
+WorldView with_other_arm_home(WorldView w, Arm arm);
+
 }  // namespace htamp::reasoning

@@ -167,6 +167,17 @@ void LazyMotionValidator::crit_or_unreach(const std::vector<std::string>& blocke
   if (out.facts.empty()) out.facts.push_back(g.unreach(arm, object, slot));
 }
 
+bool LazyMotionValidator::other_arm_in_the_way(const WorldView& w, Arm arm, int object, const Pose& at,
+                                               const std::vector<int>& grasps) {
+  if (reasoning::other_arm_home(w, arm)) return false;
+  const WorldView home = reasoning::with_other_arm_home(w, arm);
+  for (int gi : grasps) {
+    const reasoning::PickMotion& pm = ctx_.reasoner.pick(home, arm, object, at, gi);
+    if (pm.kinematic && !pm.contacts.hard) return true;
+  }
+  return false;
+}
+
 std::vector<int> LazyMotionValidator::move_grasp_order(const WorldView& w, const ActionRef& a, const Pose& at) {
   const TaskGeometry& g = ctx_.geometry;
   reasoning::Reasoner& rs = ctx_.reasoner;
@@ -222,7 +233,7 @@ bool LazyMotionValidator::realize_move(const Realized& r, const ActionRef& a, co
   int grasp = -1, tried = 0;
   std::optional<std::vector<ArmConfig>> path;
   std::set<std::string> blockers;
-  bool robot = false;
+  bool robot = false, robot_hit = false;
   for (int gi : order) {
     const reasoning::PickMotion& pm = rs.pick(w, arm, a.object, *at, gi);
     if (!pm.kinematic || pm.contacts.hard) continue;
@@ -238,8 +249,13 @@ bool LazyMotionValidator::realize_move(const Realized& r, const ActionRef& a, co
       break;
     }
     if (tried == 1) blockers = {b.begin(), b.end()};
+    robot_hit = robot_hit || robot;
   }
   if (!path) {
+    // Only the other arm where it stands now in the way (of the grasps or of the motion): refused, not learned.
+    if (blockers.empty() && !reasoning::other_arm_home(w, arm) &&
+        (robot_hit || other_arm_in_the_way(w, arm, a.object, *at, order)))
+      return false;
     crit_or_unreach({blockers.begin(), blockers.end()}, a.arm, a.object, a.to_slot, out);
     return false;
   }
@@ -276,6 +292,7 @@ bool LazyMotionValidator::realize_pickup(const Realized& r, const ActionRef& a, 
   w.present[a.object] = true;
   const reasoning::PickMotion& pm = ctx_.reasoner.pick(w, arm_of(a.arm), a.object, *at, grasp);
   if (!pm.free()) {
+    if (pm.contacts.movable.empty() && other_arm_in_the_way(w, arm_of(a.arm), a.object, *at, {grasp})) return false;
     crit_or_unreach({pm.contacts.movable.begin(), pm.contacts.movable.end()}, a.arm, a.object, a.from_slot, out);
     return false;
   }
@@ -306,7 +323,7 @@ bool LazyMotionValidator::realize_move_holding(const Realized& r, const ActionRe
   std::optional<std::vector<ArmConfig>> path;
   const reasoning::PlaceMotion* place = nullptr;
   std::set<std::string> blockers;
-  bool placed = true;
+  bool placed = true, other_arm = false;
   for (int attempt = 0; attempt <= kSlotResamples && !path; ++attempt) {
     std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
     if (!to || attempt > 0) {
@@ -319,13 +336,19 @@ bool LazyMotionValidator::realize_move_holding(const Realized& r, const ActionRe
                    pl.kinematic, pl.contacts.hard, pl.contacts.movable.size());
     if (!pl.free()) {
       if (attempt == 0) blockers.insert(pl.contacts.movable.begin(), pl.contacts.movable.end());
+      if (pl.contacts.hard && !reasoning::other_arm_home(r.world, arm) &&
+          !rs.place(reasoning::with_other_arm_home(r.world, arm), arm, a.object, *to, grasp).contacts.hard)
+        other_arm = true;
       continue;
     }
     std::vector<std::string> b;
     bool robot = false;
     path = plan_free(r, a.arm, pl.above, b, robot);
+    other_arm = other_arm || (robot && !reasoning::other_arm_home(r.world, arm));
     place = &pl;
   }
+  // Only the other arm where it stands now in the way: refused, not learned.
+  if (!path && blockers.empty() && other_arm) return false;
   if (!path) {
     for (const std::string& b : blockers)
       if (rs.object_index(b) != a.object) out.facts.push_back(g.iscrit(rs.object_index(b), a.object, a.to_slot, a.arm));

@@ -71,6 +71,9 @@ class LazyMotionValidator : public task::TransitionValidator {
   std::vector<int> move_grasp_order(const WorldView& w, const ActionRef& a, const Pose& at);
   // isCrit(b, object, slot) for each movable blocker b other than the object; UnReach if none.
   void crit_or_unreach(const std::vector<std::string>& blockers, int arm, int object, int slot, Outcome& out) const;
+  // A pick of `object` at `at` with one of `grasps` that meets something hard in `w` but nothing hard with
+  // the other arm at home: the other arm's posture is in the way, which says nothing lasting (not learned).
+  bool other_arm_in_the_way(const WorldView& w, geometry::Arm arm, int object, const Pose& at, const std::vector<int>& grasps);
   bool held_goal(int object) const;  // a (holding ?arm object) goal names it
   // RRT-Connect in the realized world; nullopt on failure with the movable blockers in `blockers`.
   std::optional<std::vector<ArmConfig>> plan_free(const Realized& r, int arm, const ArmConfig& goal,

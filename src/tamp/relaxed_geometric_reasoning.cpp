@@ -78,7 +78,11 @@ bool RelaxedGeometricReasoning::move(RelaxedWalk& p, const ActionRef& r) {
   w.poses[r.object] = *at;
   w.present[r.object] = true;
   ctx_.slots.rules().clear_zone(r.object, r.to_slot, w);
-  const reasoning::ReachAnswer ans = ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
+  reasoning::ReachAnswer ans = ctx_.reasoner.reach_removable(w, arm_of(r.arm), r.object, *at, goal_objects_);
+  // Unreachable only where the other arm stands now: the relaxed plan may send that arm home first.
+  if (!ans.ok && ans.blockers.empty() && !reasoning::other_arm_home(w, arm_of(r.arm)))
+    ans = ctx_.reasoner.reach_removable(reasoning::with_other_arm_home(w, arm_of(r.arm)), arm_of(r.arm), r.object, *at,
+                                        goal_objects_);
   if (ans.ok) return false;
   if (ans.blockers.empty()) return p.reject({g.unreach(r.arm, r.object, r.to_slot)}, Learned::UnReach);
   // Blockers where the state has them are critical; blockers only the relaxed plan carried there say that

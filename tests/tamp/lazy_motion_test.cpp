@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <string>
 
 #include "../yumi_model.h"
+#include "geometry/ik.h"
 #include "scene/clutter.h"
 #include "tamp/htamp_planner.h"
 #include "tamp/lazy_motion.h"
@@ -24,11 +27,13 @@ struct ClutterTask {
   SymbolicTask sym;
 };
 
-ClutterTask clutter(bool with_ring) {
+// with_ring false: the target's ring removed; left_arm: where the left arm starts (else at home).
+ClutterTask clutter(bool with_ring, std::optional<std::array<double, 7>> left_arm = std::nullopt) {
   scene::ClutterParams cp;
   cp.objects = 15;
   cp.seed = 1;
   ClutterTask s{scene::generate_clutter(cp), {}, {}};
+  if (left_arm) s.cs.problem.start.left = *left_arm;
   if (!with_ring) {
     auto& movable = s.cs.problem.movable;
     movable.erase(std::remove_if(movable.begin(), movable.end(),
@@ -85,6 +90,26 @@ TEST(LazyMotion, TheSameMoveWithoutTheRingIsAccepted) {
   const task::TransitionCheck c = check_move(s);
   EXPECT_TRUE(c.accepted);
   EXPECT_TRUE(c.facts_to_add.empty());
+}
+
+// The same Move (ring gone) with the left hand standing over the target: refused, but nothing is learned
+// about the right arm: only the left arm, which moves away, is in its way (UnReach would last for good).
+TEST(LazyMotion, AMoveBlockedOnlyByTheOtherArmTeachesNothing) {
+  const scene::MovableObject red = clutter(false).cs.problem.movable.front();
+  ASSERT_EQ(red.name, "red");
+  geometry::IkRequest req;
+  req.target = geometry::Pose::Identity();
+  req.target.translation() = red.pose.translation();
+  req.target.linear() = Eigen::Quaterniond(0, 1, 0, 0).toRotationMatrix();  // pointing down
+  req.seed = 1;
+  const geometry::IkResult ik = geometry::IkSolver(yumi(), geometry::Arm::Left).solve(req);
+  ASSERT_TRUE(ik.ok());
+  std::array<double, 7> left{};
+  for (int k = 0; k < 7; ++k) left[k] = ik.solutions.front()[k];
+  const ClutterTask s = clutter(false, left);
+  const task::TransitionCheck c = check_move(s);
+  EXPECT_FALSE(c.accepted);
+  for (task::FactId f : c.facts_to_add) ADD_FAILURE() << "learned " << s.sym.task.fact_name(f);
 }
 
 }  // namespace
