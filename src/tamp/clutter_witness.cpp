@@ -353,15 +353,23 @@ WitnessOptions closer_places(WitnessOptions base) {
   return base;
 }
 
+WitnessOptions tight_places(WitnessOptions base) {
+  base.place_gap = 0.008;
+  base.place_samples *= 2;
+  return base;
+}
+
 WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, const geometry::RobotModel& robot,
                                             const WitnessedClutterOptions& options) {
   WitnessedClutter out;
+  int scenes = 0;
   for (std::size_t search = 0; search < options.searches.size(); ++search) {
-    for (int v = 0; v < options.max_variants; ++v) {
+    const WitnessSearch& ws = options.searches[search];
+    for (int v = ws.first_variant; v < ws.first_variant + ws.variants; ++v, ++scenes) {
       scene::ClutterParams p = params;
       p.variant = params.variant + static_cast<uint64_t>(v);
       scene::ClutterScene s = scene::generate_clutter(p);
-      ClutterWitness w = build_clutter_witness(s, robot, options.searches[search]);
+      ClutterWitness w = build_clutter_witness(s, robot, ws.options);
       std::string why = w.ok ? "" : w.failure;
       if (w.ok && options.judge) why = options.judge(s.problem, w.plan);
       if (why.empty()) {
@@ -377,7 +385,7 @@ WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, 
   }
   std::string why;
   for (const std::string& r : out.rejected) why += "\n  " + r;
-  throw InputError("clutter: none of " + std::to_string(options.max_variants) + " scenes for N = " +
+  throw InputError("clutter: none of the " + std::to_string(scenes) + " scenes searched for N = " +
                    std::to_string(params.objects) + ", seed " + std::to_string(params.seed) + " has a witness (" +
                    std::to_string(options.searches.size()) + " searches):" + why);
 }

@@ -81,12 +81,28 @@ using WitnessJudge = std::function<std::string(const scene::Problem&, const plan
 // (N = 35-40) the default keep-out covers most of an arm's side of the table and no place is left.
 WitnessOptions closer_places(WitnessOptions base);
 
+// The witness search with tighter places as well: 8 mm (not 15) from the objects standing there and twice
+// the placement samples. The gap only leaves the fingers room to open, which MuJoCo's verdict on the whole
+// witness checks anyway; at N = 40 the default gap leaves about one scene in 40 with a witness.
+WitnessOptions tight_places(WitnessOptions base);
+
+// One witness search: its options over the seed's scenes first_variant ... first_variant + variants - 1.
+struct WitnessSearch {
+  WitnessOptions options;
+  int first_variant = 0;
+  int variants = 24;
+};
+
 struct WitnessedClutterOptions {
-  // The witness searches in order, each over all max_variants scenes before the next: a scene the first
-  // search witnesses is never replaced by a later search's.
-  std::vector<WitnessOptions> searches{WitnessOptions{}, closer_places(WitnessOptions{})};
-  int max_variants = 24;  // scenes tried per (N, seed) and search before generation fails
-  WitnessJudge judge;     // optional; the benchmark's judges in MuJoCo (harness/witnessed_clutter.h)
+  // The witness searches in order, each over all its scenes before the next: a scene an earlier search
+  // witnesses is never replaced by a later search's. The default places and the closer ones over the seed's
+  // first 24 scenes, the default over 48 more, then closer and tight places over all 72: with the first
+  // two alone, 3 of the 20 seeds at N = 35-40 had no witness (docs/clutter.md).
+  std::vector<WitnessSearch> searches{{WitnessOptions{}, 0, 24},
+                                      {closer_places(WitnessOptions{}), 0, 24},
+                                      {WitnessOptions{}, 24, 48},
+                                      {tight_places(closer_places(WitnessOptions{})), 0, 72}};
+  WitnessJudge judge;  // optional; the benchmark's judges in MuJoCo (harness/witnessed_clutter.h)
 };
 
 struct WitnessedClutter {
@@ -98,7 +114,7 @@ struct WitnessedClutter {
 };
 
 // The seed's first scene that has a witness (and that the judge accepts), by the first search that finds
-// one. Deterministic in (N, seed). Throws InputError when no search finds one in max_variants scenes.
+// one. Deterministic in (N, seed). Throws InputError when no search finds one in its scenes.
 WitnessedClutter generate_witnessed_clutter(const scene::ClutterParams& params, const geometry::RobotModel& robot,
                                             const WitnessedClutterOptions& options);
 

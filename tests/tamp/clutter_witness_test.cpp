@@ -64,13 +64,19 @@ TEST(ClutterWitness, SameSeedSameSceneAndWitness) {
 }
 
 // The searches are tried in order, each over every variant: a later search only where the earlier found
-// nothing. The one with closer places differs from the default by its keep-out alone.
+// nothing. The one with closer places differs from the default by its keep-out alone, the tight one by
+// its gap and samples.
 TEST(ClutterWitness, ALaterSearchOnlyWhereTheEarlierFoundNone) {
   const WitnessOptions base, closer = closer_places(base);
   EXPECT_DOUBLE_EQ(closer.keep_out_radius, 0.5 * base.keep_out_radius);
   EXPECT_DOUBLE_EQ(closer.keep_out_corridor, 0.5 * base.keep_out_corridor);
   EXPECT_DOUBLE_EQ(closer.place_gap, base.place_gap);
   EXPECT_EQ(closer.place_attempts, base.place_attempts);
+  const WitnessOptions tight = tight_places(base);
+  EXPECT_LT(tight.place_gap, base.place_gap);
+  EXPECT_GT(tight.place_gap, 0.0);
+  EXPECT_EQ(tight.place_samples, 2 * base.place_samples);
+  EXPECT_DOUBLE_EQ(tight.keep_out_radius, base.keep_out_radius);
   const WitnessedClutter first = witnessed(15, 4);
   EXPECT_EQ(first.search, 0);
   scene::ClutterParams p;
@@ -79,12 +85,12 @@ TEST(ClutterWitness, ALaterSearchOnlyWhereTheEarlierFoundNone) {
   WitnessedClutterOptions o = harness::witnessed_clutter_options();
   WitnessOptions none = base;
   none.place_attempts = 0;  // no place for any blocker: no witness in any scene with a ring
-  o.searches = {none, base};
-  o.max_variants = static_cast<int>(first.variant) + 1;
+  const int variants = static_cast<int>(first.variant) + 1;
+  o.searches = {{none, 0, variants}, {base, 0, variants}};
   const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), o);
   EXPECT_EQ(w.search, 1);
   EXPECT_EQ(w.variant, first.variant);
-  EXPECT_EQ(w.rejected.size(), first.rejected.size() + o.max_variants);
+  EXPECT_EQ(w.rejected.size(), first.rejected.size() + variants);
   EXPECT_EQ(scene::write_problem_yaml(w.scene.problem), scene::write_problem_yaml(first.scene.problem));
   EXPECT_EQ(plan::plan_to_json(w.witness.plan), plan::plan_to_json(first.witness.plan));
 }
@@ -102,9 +108,24 @@ TEST(ClutterWitness, RefusedWitnessMovesOnToTheNextVariant) {
   ASSERT_FALSE(w.rejected.empty());
   EXPECT_NE(w.rejected.back().find("refused"), std::string::npos);
   EXPECT_NE(w.scene.problem.name.find("_v"), std::string::npos) << w.scene.problem.name;
-  o.max_variants = 1;
+  o.searches = {{WitnessOptions{}, 0, 1}};
   o.judge = [](const scene::Problem&, const plan::HybridPlan&) { return std::string("refused"); };
   EXPECT_THROW(generate_witnessed_clutter(p, yumi(), o), InputError);
+}
+
+// A later search may go over scenes the earlier ones did not reach: it starts at its first variant.
+TEST(ClutterWitness, ASearchStartsAtItsFirstVariant) {
+  scene::ClutterParams p;
+  p.objects = 15;
+  p.seed = 5;
+  WitnessedClutterOptions o;
+  o.searches = {{WitnessOptions{}, 3, 24}};
+  const WitnessedClutter w = generate_witnessed_clutter(p, yumi(), o);
+  EXPECT_GE(w.variant, 3u);
+  EXPECT_EQ(w.rejected.size(), w.variant - 3);
+  if (!w.rejected.empty()) {
+    EXPECT_EQ(w.rejected.front().rfind("variant 3:", 0), 0u) << w.rejected.front();
+  }
 }
 
 }  // namespace
