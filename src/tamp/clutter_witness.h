@@ -83,7 +83,7 @@ WitnessOptions closer_places(WitnessOptions base);
 
 // The witness search with tighter places as well: 8 mm (not 15) from the objects standing there and twice
 // the placement samples. The gap only leaves the fingers room to open, which MuJoCo's verdict on the whole
-// witness checks anyway; at N = 40 the default gap leaves about one scene in 40 with a witness.
+// witness checks anyway; at N = 40 the first search witnessed 7 of the 152 scenes it tried.
 WitnessOptions tight_places(WitnessOptions base);
 
 // One witness search: its options over the seed's scenes first_variant ... first_variant + variants - 1.
