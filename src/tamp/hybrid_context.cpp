@@ -21,7 +21,7 @@ SlotTable::SlotTable(const TaskGeometry& geometry, const scene::Problem& problem
 }
 
 reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, uint64_t seed,
-                                               const WorldView* world) const {
+                                               const WorldView* world, bool tight) const {
   reasoning::PlacementRequest r;
   const Slot& s = geometry_.symbolic().objects[object].slots[slot];
   r.surface_z = problem_.table.top_z;
@@ -40,13 +40,15 @@ reasoning::PlacementRequest SlotTable::request(int object, int slot, int arm, ui
     r.hand_from = r.yaw_pivot;
     r.most_clearance = params_.most_clearance;
     // Around each held-goal object and along the way to it from the robot (its approach corridor).
+    const double radius = (tight ? 0.5 : 1.0) * params_.keep_out_radius;
+    const double corridor = (tight ? 0.5 : 1.0) * params_.keep_out_corridor;
     for (const Eigen::Vector2d& c : keep_out_)
-      for (double back = 0; back <= params_.keep_out_corridor + 1e-9; back += 0.5 * params_.keep_out_radius)
-        r.keep_out.emplace_back(c - Eigen::Vector2d(back, 0), params_.keep_out_radius);
+      for (double back = 0; back <= corridor + 1e-9; back += 0.5 * radius)
+        r.keep_out.emplace_back(c - Eigen::Vector2d(back, 0), radius);
     for (const Eigen::Vector2d& c : in_the_way_) r.keep_out.emplace_back(c, params_.in_the_way_radius);
     r.keep_out.insert(r.keep_out.end(), fixed_keep_out_.begin(), fixed_keep_out_.end());
   }
-  r.gap = params_.gap;
+  r.gap = tight && s.kind == Slot::Kind::Away ? params_.tight_gap : params_.gap;
   r.samples = params_.samples;
   r.seed = seed ^ (salt_ * 0xD6E8FEB86659FD93ull);
   for (int o = 0; o < geometry_.num_objects(); ++o) {

@@ -31,6 +31,9 @@ struct Realized {
 
 struct SlotParams {
   double gap = 0.015;                 // placement clearance to every other object's slots (m)
+  // Away slots where no sample is clear at `gap` and the keep-out: the same tries again at this gap (m)
+  // with the keep-out halved, as the witness's closer and tight places (tamp/clutter_witness.h). 0: none.
+  double tight_gap = 0.008;
   double keep_out_radius = 0.15;      // around objects the goal holds (their approach stays free) ...
   double keep_out_corridor = 0.25;    // ... and along -x towards the robot this far
   double x_min = 0.24, x_max = 0.62;  // away slots, world x (also the witness's: no witness place is out of bounds)
@@ -68,8 +71,10 @@ class SlotTable {
   // slots as occupants (so any two slots of different objects are disjoint: no state can collide). With
   // `world`, an away slot may take the initial spot of an object that has left it there: a state in which
   // that object still stands there finds it in the way of the placement (isCrit: it must leave first).
+  // `tight`: an away slot at SlotParams::tight_gap, its keep-out around held-goal objects and their
+  // corridors halved (the clutter witness's closer and tight places).
   reasoning::PlacementRequest request(int object, int slot, int arm, uint64_t seed,
-                                      const WorldView* world = nullptr) const;
+                                      const WorldView* world = nullptr, bool tight = false) const;
   const SlotParams& params() const { return params_; }
 
  private:

@@ -26,10 +26,17 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
   if (placed) *placed = false;
   const SlotParams& sp = ctx.slots.params();
   const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
-  for (int attempt = 0; attempt < sp.attempts; ++attempt) {
+  const bool away = ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away;
+  bool any_place = false;
+  // The tries at the slots' gap; for an away slot none of whose samples was clear, the same tries with
+  // tight places (SlotTable::request).
+  const int passes = away && sp.tight_gap > 0 && sp.tight_gap < sp.gap ? 2 : 1;
+  for (int k = 0; k < passes * sp.attempts; ++k) {
+    const int pass = k / sp.attempts, attempt = k % sp.attempts;
+    if (pass > 0 && any_place) break;
     const uint64_t seed = (static_cast<uint64_t>(object) << 40) ^ (static_cast<uint64_t>(slot) << 32) ^
                           (round << 16) ^ (static_cast<uint64_t>(arm) << 8) ^ static_cast<uint64_t>(attempt);
-    reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed, &world);
+    reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed, &world, pass > 0);
     // The grasp is given (the object is in the hand): the first tries stay near where it was picked, where
     // the same hand orientation is known to be reachable.
     if (held_grasp && attempt < sp.near_pick_attempts && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away) {
@@ -46,6 +53,7 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
       req.yaw_pivot.reset();
     const reasoning::PlacementResult p = ctx.reasoner.placement(object, from, req);
     if (!p.ok) continue;
+    any_place = true;
     if (placed) *placed = true;
     const reasoning::TransferChoice t = ctx.reasoner.transfer(world, arm_of(arm), object, from, p.pose, held_grasp);
     if (ctx.log) {

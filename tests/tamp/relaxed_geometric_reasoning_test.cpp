@@ -11,6 +11,7 @@
 
 #include "../yumi_model.h"
 #include "heuristic_at_start.h"
+#include "scene/clutter.h"
 #include "scene/problem_yaml.h"
 #include "script/pick_place.h"
 #include "tamp/htamp_planner.h"
@@ -119,6 +120,42 @@ TEST(SlotTable, APackedSlotStandsInTheMiddleAcrossTheTray) {
     EXPECT_LE(std::abs(local.x()), kPackedPlay + 1e-9) << "seed " << seed;
   }
   EXPECT_EQ(sampled, 20);
+}
+
+// Tight places: an away slot's request at the tight gap with the keep-out around the held-goal target and
+// along its corridor halved (what the clutter witness's closer and tight places allow); otherwise the same.
+TEST(SlotTable, ATightAwaySlotRequestHasTheTightGapAndHalfTheKeepOut) {
+  scene::ClutterParams cp;
+  cp.objects = 15;
+  cp.seed = 1;
+  const scene::Problem p = scene::generate_clutter(cp).problem;
+  const SymbolicTask sym = build_symbolic_task(p, arm_reach(p, yumi(), reasoning::MotionParams{}), SymbolicOptions{});
+  const TaskGeometry g(sym);
+  const SlotParams sp;
+  SlotTable slots(g, p, sp);
+  int object = -1, away = -1;
+  for (size_t o = 1; o < sym.objects.size() && away < 0; ++o)
+    for (size_t k = 0; k < sym.objects[o].slots.size(); ++k)
+      if (sym.objects[o].slots[k].kind == Slot::Kind::Away) {
+        object = static_cast<int>(o);
+        away = static_cast<int>(k);
+        break;
+      }
+  ASSERT_GE(away, 0);
+  const reasoning::PlacementRequest normal = slots.request(object, away, 0, 7);
+  const reasoning::PlacementRequest tight = slots.request(object, away, 0, 7, nullptr, true);
+  EXPECT_DOUBLE_EQ(normal.gap, sp.gap);
+  EXPECT_DOUBLE_EQ(tight.gap, sp.tight_gap);
+  EXPECT_LT(sp.tight_gap, sp.gap);
+  ASSERT_FALSE(normal.keep_out.empty());
+  // The target's discs: radius halved (the corridor's discs are spaced by half the radius, so more of them).
+  EXPECT_DOUBLE_EQ(normal.keep_out.front().second, sp.keep_out_radius);
+  EXPECT_DOUBLE_EQ(tight.keep_out.front().second, 0.5 * sp.keep_out_radius);
+  EXPECT_TRUE(normal.keep_out.front().first.isApprox(tight.keep_out.front().first));
+  EXPECT_EQ(normal.center, tight.center);
+  EXPECT_EQ(normal.size, tight.size);
+  EXPECT_EQ(normal.occupied.size(), tight.occupied.size());
+  EXPECT_EQ(normal.seed, tight.seed);
 }
 
 }  // namespace
