@@ -39,7 +39,7 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     reasoning::PlacementRequest req = ctx.slots.request(object, slot, arm, seed, &world, pass > 0);
     // The grasp is given (the object is in the hand): the first tries stay near where it was picked, where
     // the same hand orientation is known to be reachable.
-    if (held_grasp && attempt < sp.near_pick_attempts && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away) {
+    if (held_grasp && attempt < sp.near_pick_attempts && away) {
       const Eigen::Vector2d lo = (req.center - 0.5 * req.size).cwiseMax(from.translation().head<2>() - Eigen::Vector2d(0.12, 0.12));
       const Eigen::Vector2d hi = (req.center + 0.5 * req.size).cwiseMin(from.translation().head<2>() + Eigen::Vector2d(0.12, 0.12));
       if ((hi - lo).minCoeff() > 0.02) {
@@ -49,7 +49,7 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
     }
     // Every other try keeps the object's yaw (the hand keeps its direction in the world) instead of
     // turning it with its bearing from the shoulder: some grasps reach one, some the other.
-    if (sp.alternate_yaw && attempt % 2 == 1 && ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away)
+    if (sp.alternate_yaw && attempt % 2 == 1 && away)
       req.yaw_pivot.reset();
     const reasoning::PlacementResult p = ctx.reasoner.placement(object, from, req);
     if (!p.ok) continue;
