@@ -84,10 +84,10 @@ std::vector<uint64_t> static_fact_mask(const task::Task& t) {
 }  // namespace
 
 std::optional<task::FactId> TaskGeometry::find(const std::string& predicate, const std::vector<std::string>& args) const {
-  return sym_.task.find_fact(predicate, args);
+  return facts_.find(predicate, args);
 }
 
-TaskGeometry::TaskGeometry(const SymbolicTask& symbolic) : sym_(symbolic) {
+TaskGeometry::TaskGeometry(const SymbolicTask& symbolic) : sym_(symbolic), facts_(symbolic.task) {
   const task::Task& t = sym_.task;
   const SymbolMeanings meanings = symbol_meanings(sym_);
   actions_.resize(t.actions.size());

@@ -63,6 +63,7 @@ class TaskGeometry {
   void index_slot_facts();  // on_surface_, holding_, at_, crit_ from the task's facts
 
   const SymbolicTask& sym_;
+  task::FactIndex facts_;
   std::vector<ActionRef> actions_;
   std::vector<std::vector<task::FactId>> on_surface_;               // [object][slot]
   std::vector<std::vector<std::array<task::FactId, 2>>> holding_;   // [object][slot][arm]

@@ -18,17 +18,6 @@ using pddl::ObjectId;
 using pddl::PredicateId;
 using pddl::Term;
 
-struct IntVectorHash {
-  size_t operator()(const std::vector<int>& v) const {
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (int x : v) {
-      h ^= static_cast<uint32_t>(x);
-      h *= 0x100000001b3ull;
-    }
-    return static_cast<size_t>(h ^ (h >> 29));
-  }
-};
-
 // Interned ground atoms "(predicate args...)" as ints, with what grounding knows about each.
 class AtomTable {
  public:
@@ -249,11 +238,27 @@ class Grounder {
     return true;
   }
 
+  // An atom of the precondition that binds the variables at depths [first, end) at once: its reachable
+  // instances matching the variables bound before, instead of every object of each type. Kept up to date
+  // as atoms become reachable, so that it visits what the cartesian product would, in the same order.
+  struct Generator {
+    int literal = -1;
+    size_t first = 0, end = 0;
+    bool built = false;
+    std::vector<int> bound_args;  // argument positions bound before `first` (the look-up key, in order)
+    std::vector<int> offset_of;   // parameter -> its depth minus `first`, or -1 if bound elsewhere
+    std::vector<std::vector<char>> admits;  // [depth - first][object]: of the parameter's type
+    // key -> the values of the variables at depths [first, end), sorted (the cartesian product's order)
+    std::unordered_map<std::vector<int>, std::vector<std::vector<int>>, IntVectorHash> matches;
+  };
+
   struct SchemaPlan {
     std::vector<int> order;                      // parameter binding order
     std::vector<std::vector<int>> checks;        // per depth: prune literals whose variables are then bound
     std::vector<PruneLiteral> literals;
     bool impossible = false;
+    std::vector<int> generator_at;  // per depth: index into generators, or -1
+    std::vector<Generator> generators;
     std::unordered_set<std::vector<int>, IntVectorHash> seen;
     std::vector<std::vector<int>> bindings;
   };
@@ -272,16 +277,36 @@ class Grounder {
     std::vector<char> placed(a.num_parameters, 0);
     for (int li : by_priority) {
       if (rank(plan.literals[li]) == 2) continue;
-      for (const Term& t : plan.literals[li].args)
+      const size_t first = plan.order.size();
+      bool parameters_only = true;
+      for (const Term& t : plan.literals[li].args) {
+        if (t.is_variable && t.index >= a.num_parameters) parameters_only = false;
         if (t.is_variable && t.index < a.num_parameters && !placed[t.index]) {
           placed[t.index] = 1;
           plan.order.push_back(t.index);
         }
+      }
+      if (rank(plan.literals[li]) < 2 && !dynamic_[plan.literals[li].predicate] && parameters_only &&
+          plan.order.size() > first) {
+        Generator g;
+        g.literal = li;
+        g.first = first;
+        g.end = plan.order.size();
+        plan.generators.push_back(std::move(g));
+      }
     }
     for (int v = 0; v < a.num_parameters; ++v)
       if (!placed[v]) plan.order.push_back(v);
     std::vector<int> depth_of(a.num_parameters, 0);
     for (size_t d = 0; d < plan.order.size(); ++d) depth_of[plan.order[d]] = static_cast<int>(d);
+    plan.generator_at.assign(plan.order.size(), -1);
+    for (size_t gi = 0; gi < plan.generators.size(); ++gi) {
+      Generator& g = plan.generators[gi];
+      plan.generator_at[g.first] = static_cast<int>(gi);
+      const PruneLiteral& l = plan.literals[g.literal];
+      for (size_t i = 0; i < l.args.size(); ++i)
+        if (l.args[i].is_variable && static_cast<size_t>(depth_of[l.args[i].index]) < g.first) g.bound_args.push_back(static_cast<int>(i));
+    }
     plan.checks.assign(std::max<size_t>(plan.order.size(), 1), {});
     for (size_t li = 0; li < plan.literals.size(); ++li) {
       int depth = 0;
@@ -304,12 +329,99 @@ class Grounder {
                             [&] { changed = mark_adds(a, e.children[0], binding) || changed; });
         break;
       case Effect::Kind::Add:
-        changed = atoms_.mark_reachable(atoms_.intern(key_of(e.predicate, e.args, binding)));
+        mark_reachable(atoms_.intern(key_of(e.predicate, e.args, binding)), changed);
         break;
       case Effect::Kind::Delete:
         break;
     }
     return changed;
+  }
+
+  // Adds a reachable atom of the generator's predicate to its matches, if it fits the literal.
+  void add_match(const SchemaPlan& plan, Generator& g, const std::vector<int>& k) {
+    const PruneLiteral& l = plan.literals[g.literal];
+    if (k.size() != l.args.size() + 1) return;
+    std::vector<int> values(g.end - g.first, -1);
+    for (size_t i = 0; i < l.args.size(); ++i) {
+      const Term& t = l.args[i];
+      const int v = k[i + 1];
+      if (!t.is_variable) {
+        if (v != t.index) return;
+      } else if (g.offset_of[t.index] >= 0) {
+        int& slot = values[g.offset_of[t.index]];
+        if (!g.admits[g.offset_of[t.index]][v] || (slot >= 0 && slot != v)) return;
+        slot = v;
+      }
+    }
+    std::vector<int> key;
+    for (int i : g.bound_args) key.push_back(k[i + 1]);
+    std::vector<std::vector<int>>& list = g.matches[key];
+    auto at = std::lower_bound(list.begin(), list.end(), values);
+    if (at == list.end() || *at != values) list.insert(at, std::move(values));
+  }
+
+  void build_generator(const pddl::ActionSchema& a, int schema, int index) {
+    SchemaPlan& plan = plans_[schema];
+    Generator& g = plan.generators[index];
+    g.offset_of.assign(a.num_parameters, -1);
+    g.admits.assign(g.end - g.first, std::vector<char>(problem_.objects.size(), 0));
+    for (size_t d = g.first; d < g.end; ++d) {
+      g.offset_of[plan.order[d]] = static_cast<int>(d - g.first);
+      for (ObjectId o : objects_of(a.variables[plan.order[d]].type)) g.admits[d - g.first][o] = 1;
+    }
+    const PredicateId p = plan.literals[g.literal].predicate;
+    for (int atom = 0; atom < atoms_.size(); ++atom)
+      if (atoms_.key(atom)[0] == p && atoms_.reachable(atom)) add_match(plan, g, atoms_.key(atom));
+    generators_of_[p].push_back({schema, index});
+    g.built = true;
+  }
+
+  // An atom became reachable: the generators over its predicate see it at once.
+  void mark_reachable(int atom, bool& changed) {
+    if (!atoms_.mark_reachable(atom)) return;
+    changed = true;
+    auto it = generators_of_.find(atoms_.key(atom)[0]);
+    if (it == generators_of_.end()) return;
+    for (auto [schema, index] : it->second) add_match(plans_[schema], plans_[schema].generators[index], atoms_.key(atom));
+  }
+
+  bool checks_hold(const SchemaPlan& plan, size_t depth, const std::vector<int>& binding) {
+    for (int li : plan.checks[depth])
+      if (!prune_literal_holds(plan.literals[li], binding)) return false;
+    return true;
+  }
+
+  // The cartesian product's visit of depths [g.first, g.end) over the generator's matches: tuples in
+  // ascending order, the next one looked up after each subtree (the subtree may add matches), and each
+  // depth's checks evaluated once per prefix, as the product evaluates them.
+  void enumerate_matches(const pddl::ActionSchema& a, SchemaPlan& plan, int index, std::vector<int>& binding,
+                         bool& changed) {
+    Generator& g = plan.generators[index];
+    if (!g.built) build_generator(a, static_cast<int>(&plan - plans_.data()), index);
+    const PruneLiteral& l = plan.literals[g.literal];
+    std::vector<int> key;
+    for (int i : g.bound_args) key.push_back(binding[l.args[i].index]);
+    const std::vector<std::vector<int>>& list = g.matches[key];  // node-based map: stays valid as it grows
+    const size_t n = g.end - g.first;
+    std::vector<int> previous;
+    size_t failed_at = n;  // depth offset whose checks failed for previous's prefix, or n
+    for (auto it = list.begin(); it != list.end();) {
+      const std::vector<int> values = *it;
+      size_t same = 0;  // length of the prefix shared with the previous tuple
+      if (!previous.empty())
+        while (same < n && values[same] == previous[same]) ++same;
+      if (failed_at < same) {  // the product skipped every tuple under the failed prefix
+        it = std::upper_bound(list.begin(), list.end(), values);
+        continue;
+      }
+      for (size_t d = 0; d < n; ++d) binding[plan.order[g.first + d]] = values[d];
+      failed_at = n;
+      for (size_t d = previous.empty() ? 0 : same; d < n && failed_at == n; ++d)
+        if (!checks_hold(plan, g.first + d, binding)) failed_at = d;
+      previous = values;
+      if (failed_at == n) enumerate(a, plan, binding, g.end, changed);
+      it = std::upper_bound(list.begin(), list.end(), values);
+    }
   }
 
   void enumerate(const pddl::ActionSchema& a, SchemaPlan& plan, std::vector<int>& binding, size_t depth, bool& changed) {
@@ -323,16 +435,14 @@ class Grounder {
       }
       return;
     }
+    if (plan.generator_at[depth] >= 0) {
+      enumerate_matches(a, plan, plan.generator_at[depth], binding, changed);
+      return;
+    }
     int var = plan.order[depth];
     for (ObjectId o : objects_of(a.variables[var].type)) {
       binding[var] = o;
-      bool ok = true;
-      for (int li : plan.checks[depth])
-        if (!prune_literal_holds(plan.literals[li], binding)) {
-          ok = false;
-          break;
-        }
-      if (ok) enumerate(a, plan, binding, depth + 1, changed);
+      if (checks_hold(plan, depth, binding)) enumerate(a, plan, binding, depth + 1, changed);
     }
   }
 
@@ -903,6 +1013,7 @@ class Grounder {
   std::unordered_map<const pddl::TypeSet*, const std::vector<ObjectId>*> objects_by_typeset_;
   std::vector<int> key_buffer_;
   std::vector<SchemaPlan> plans_;
+  std::unordered_map<PredicateId, std::vector<std::pair<int, int>>> generators_of_;  // -> (schema, generator)
   std::vector<CandidateAction> candidates_;
   std::vector<char> changed_;  // atom changed by some reachable action
   std::function<int(int)> constant_value_;

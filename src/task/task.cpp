@@ -22,15 +22,34 @@ std::string Task::action_name(ActionId a) const {
 }
 
 std::optional<FactId> Task::find_fact(const std::string& predicate, const std::vector<std::string>& args) const {
-  for (FactId f = 0; f < num_facts(); ++f) {
-    const Fact& fact = facts[f];
-    if (fact.is_complement || fact.predicate < 0 || predicate_names[fact.predicate] != predicate) continue;
-    if (fact.args.size() != args.size()) continue;
-    bool same = true;
-    for (size_t i = 0; i < args.size() && same; ++i) same = object_names[fact.args[i]] == args[i];
-    if (same) return f;
+  return FactIndex(*this).find(predicate, args);
+}
+
+FactIndex::FactIndex(const Task& task) {
+  for (size_t p = 0; p < task.predicate_names.size(); ++p) predicates_.emplace(task.predicate_names[p], static_cast<int>(p));
+  for (size_t o = 0; o < task.object_names.size(); ++o) objects_.emplace(task.object_names[o], static_cast<int>(o));
+  std::vector<int> key;
+  for (FactId f = 0; f < task.num_facts(); ++f) {
+    const Fact& fact = task.facts[f];
+    if (fact.is_complement || fact.predicate < 0) continue;
+    key.assign(1, fact.predicate);
+    key.insert(key.end(), fact.args.begin(), fact.args.end());
+    facts_.emplace(key, f);  // the first fact of a name, as a scan in fact order finds it
   }
-  return std::nullopt;
+}
+
+std::optional<FactId> FactIndex::find(const std::string& predicate, const std::vector<std::string>& args) const {
+  auto p = predicates_.find(predicate);
+  if (p == predicates_.end()) return std::nullopt;
+  std::vector<int> key{p->second};
+  for (const std::string& a : args) {
+    auto o = objects_.find(a);
+    if (o == objects_.end()) return std::nullopt;
+    key.push_back(o->second);
+  }
+  auto f = facts_.find(key);
+  if (f == facts_.end()) return std::nullopt;
+  return f->second;
 }
 
 bool effect_falsifies(const Task& task, const std::vector<FactId>& add, const std::vector<FactId>& del, FactId f) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace htamp::task {
@@ -61,8 +62,32 @@ struct Task {
   std::string fact_name(FactId f) const;
   // IPC form "(stack a b)".
   std::string action_name(ActionId a) const;
-  // The fact for predicate(args...) given by names, if grounding kept it.
+  // The fact for predicate(args...) given by names, if grounding kept it (one look-up: FactIndex for many).
   std::optional<FactId> find_fact(const std::string& predicate, const std::vector<std::string>& args) const;
+};
+
+// FNV-1a over a vector of ints: the hash of ground-atom keys {predicate, args...}.
+struct IntVectorHash {
+  size_t operator()(const std::vector<int>& v) const {
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (int x : v) {
+      h ^= static_cast<uint32_t>(x);
+      h *= 0x100000001b3ull;
+    }
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
+
+// A task's primary facts by name, for callers that look many up: building it costs one pass over the facts,
+// each look-up a hash of the names.
+class FactIndex {
+ public:
+  explicit FactIndex(const Task& task);
+  std::optional<FactId> find(const std::string& predicate, const std::vector<std::string>& args) const;
+
+ private:
+  std::unordered_map<std::string, int> predicates_, objects_;
+  std::unordered_map<std::vector<int>, FactId, IntVectorHash> facts_;  // {predicate, args...}
 };
 
 // True if an effect with these adds and deletes (primary facts, sorted) makes `f` false: it deletes f,

@@ -94,6 +94,31 @@ TEST(Grounding, QuantifiersExpandOverTypedObjectsIncludingObjectsOfTwoTypes) {
   EXPECT_EQ(t.goal.size(), 2u);
 }
 
+// Parameters bound from the atoms that match a precondition literal (grounding.cpp's generators): the
+// same bindings as every combination of typed objects would give, in the same order, with repeated
+// variables, constants, typing and atoms that become reachable while the pass runs.
+TEST(Grounding, BindingsFromMatchingAtomsKeepTypesConstantsRepeatsAndOrder) {
+  testing::Loaded l = load_text(
+      "(define (domain d) (:requirements :typing) (:types node token - object) (:constants hub - node)"
+      " (:predicates (link ?a ?b) (self ?a ?b) (at ?n - node) (has ?t - token ?n - node))"
+      " (:action go :parameters (?a ?b - node) :precondition (and (at ?a) (link ?a ?b))"
+      "  :effect (and (not (at ?a)) (at ?b)))"
+      " (:action loop :parameters (?a - node) :precondition (and (self ?a ?a) (at ?a)) :effect (at hub))"
+      " (:action take :parameters (?t - token ?n - node) :precondition (and (at ?n) (has ?t ?n) (link hub ?n))"
+      "  :effect (not (has ?t ?n))))",
+      "(define (problem x) (:domain d) (:objects n1 n2 n3 n4 - node k1 k2 - token)"
+      " (:init (at n3) (link n3 n2) (link n2 n1) (link n1 n4) (link k1 n1) (link hub n4) (link hub n2)"
+      "  (self n1 n1) (self n2 n3) (self k1 k1) (has k2 n4) (has k1 n4) (has k1 n2))"
+      " (:goal (at hub)))");
+  const Task& t = l.task;
+  std::vector<std::string> names;
+  for (ActionId a = 0; a < t.num_actions(); ++a) names.push_back(t.action_name(a));
+  // go: along the links from n3 (n2 and n1 reached during the pass) and from the hub once loop reaches it,
+  // never from k1 (a token); loop: only where (self ?a ?a) holds for a node; take: tokens at the hub's links.
+  EXPECT_EQ(names, (std::vector<std::string>{"(go hub n2)", "(go hub n4)", "(go n1 n4)", "(go n2 n1)", "(go n3 n2)", "(loop n1)", "(take k1 n2)",
+                                             "(take k1 n4)", "(take k2 n4)"}));
+}
+
 TEST(Grounding, ConditionalEffectsStayConditional) {
   Task t = load(data_file("adl-domain.pddl"), data_file("adl-problem.pddl")).task;
   EXPECT_EQ(t.num_actions(), 5);  // walk x2, flip main in hall, flip s1 in kitchen, repair b1
