@@ -12,12 +12,14 @@ namespace {
 
 geometry::RobotModel robot() { return geometry::RobotModel::from_urdf_file(geometry::default_urdf_path()); }
 
-// Clutter-15 scene 1: the optimistic first plan picks the target straight away; its neighbours are in the
-// way, so refinement fails, the interface layer names them (isCrit) and FF re-plans around them.
+// Clutter-10 scene 1: the optimistic first plan picks the target straight away; its neighbours are in the
+// way, so refinement fails, the interface layer names them (isCrit) and FF re-plans around them. (Ap1 needs
+// about a minute on clutter-15 scene 1 on this machine kind: too slow for the fast suite.)
 TEST(Ap1, ReplansAfterARefinementFailureAndRecordsTheObstruction) {
-  const scene::Problem problem = clutter(15, 1);
+  const scene::Problem problem = clutter(10, 1);
   Ap1Options o;
   o.seed = 1;
+  o.timeout = 0;  // bounded by restarts and re-plans, not seconds: the same answer however slow the machine
   const Ap1Result r = solve_ap1(problem, robot(), o);
   ASSERT_EQ(r.status, PlannerOutcome::Status::Solved) << r.message;
   EXPECT_GT(r.replans, 0);
@@ -35,7 +37,7 @@ TEST(Ap1, ReplansAfterARefinementFailureAndRecordsTheObstruction) {
 }
 
 TEST(Ap1, SameSeedSamePlan) {
-  const scene::Problem problem = clutter(15, 1);
+  const scene::Problem problem = clutter(10, 1);
   const geometry::RobotModel model = robot();
   Ap1Options o;
   o.seed = 2;

@@ -43,9 +43,9 @@ TEST(SolvePlannerCli, Ap2PrintsTheCommonTimeSplitAndCounters) {
 
 // Ap1 on a generated clutter scene: planned, refined, run in MuJoCo; exit 0 only when the physics says so.
 TEST(SolvePlannerCli, Ap1SolvesAClutterSceneThatHoldsInPhysics) {
-  const std::string problem = testing::TempDir() + "/ap1_c15.yaml";
-  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::baselines::clutter(15, 1));
-  const auto r = run_htamp("solve " + problem + " --planner ap1 --execute");
+  const std::string problem = testing::TempDir() + "/ap1_c10.yaml";
+  std::ofstream(problem) << htamp::scene::write_problem_yaml(htamp::baselines::clutter(10, 1));
+  const auto r = run_htamp("solve " + problem + " --planner ap1 --timeout 0 --execute");  // bounded by restarts
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("planner: ap1"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("physics verdict: success"), std::string::npos) << r.output;
