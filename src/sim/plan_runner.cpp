@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <set>
 
 #include "core/error.h"
 #include "plan/problem_hash.h"
@@ -11,8 +13,9 @@ namespace htamp::sim {
 namespace {
 
 // RunOptions::trace: prints the moment each object first moves (> 5 mm) or tilts (> 5 deg) from
-// where it stood when the current step began, with the step and what it touches then; forwards every call
-// to the caller's observer.
+// where it stood when the current step began, with the step and what it touches then, and the moment the
+// robot first touches an object it does not hold in a step (what pushed it); forwards every call to the
+// caller's observer.
 class DisturbanceTrace : public ExecutionObserver {
  public:
   DisturbanceTrace(const scene::Problem& problem, const SceneIndex& index, const ResolvedRobot& robot,
@@ -22,6 +25,8 @@ class DisturbanceTrace : public ExecutionObserver {
     ref_ = object_poses(d, index_);
     start_ = ref_;
     reported_.assign(ref_.size(), 0);
+    touched_.assign(ref_.size(), 0);
+    for (int b : index_.movable_body) movable_bodies_.insert(b);
     if (inner_) inner_->on_start(m, d);
   }
   void on_physics_step(const mjModel* m, mjData* d, int step) override {
@@ -44,6 +49,7 @@ class DisturbanceTrace : public ExecutionObserver {
       }
       std::fprintf(out_, "\n");
     }
+    report_robot_touches(m, d, step);
     for (int a = 0; a < 2; ++a)
       for (std::size_t j = 0; j < robot_.arm[a].joint.size(); ++j)
         track_err_ = std::max(track_err_, std::abs(d->qpos[robot_.arm[a].qpos[j]] - d->ctrl[robot_.arm[a].actuator[j]]));
@@ -63,17 +69,52 @@ class DisturbanceTrace : public ExecutionObserver {
     track_err_ = 0;
     ref_ = now;
     reported_.assign(ref_.size(), 0);
+    touched_.assign(ref_.size(), 0);
     if (inner_) inner_->on_step_end(m, d, step, label);
   }
 
  private:
+  // A robot body (neither the world nor a movable object) in contact with an object, reported once per
+  // object and step unless it is a finger of the hand holding it (both fingers touch a held object).
+  void report_robot_touches(const mjModel* m, mjData* d, int step) {
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& k = d->contact[c];
+      if (k.dist > 0) continue;
+      for (std::size_t i = 0; i < index_.movable_geom.size(); ++i) {
+        const int g = index_.movable_geom[i];
+        const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
+        if (other < 0 || touched_[i]) continue;
+        const int body = m->geom_bodyid[other];
+        if (body == 0 || movable_bodies_.count(body) || holds(m, d, static_cast<int>(i))) continue;
+        touched_[i] = 1;
+        const char* name = mj_id2name(m, mjOBJ_BODY, body);
+        std::fprintf(out_, "trace t=%.3f step %d: %s touched by %s (depth %.1f mm)\n", d->time, step,
+                     problem_.movable[i].name.c_str(), name ? name : "?", -1000 * k.dist);
+      }
+    }
+  }
+  // Both fingers of one hand touch the object: it is held.
+  bool holds(const mjModel* m, mjData* d, int object) const {
+    const int g = index_.movable_geom[object];
+    int fingers = 0;
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& k = d->contact[c];
+      const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
+      if (other < 0) continue;
+      const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
+      if (name && std::strstr(name, "finger")) ++fingers;
+    }
+    return fingers >= 2;
+  }
+
   const scene::Problem& problem_;
   const SceneIndex& index_;
   const ResolvedRobot& robot_;
   ExecutionObserver* inner_;
   std::FILE* out_;
   std::vector<ObjectPose> ref_, start_;
-  std::vector<char> reported_;
+  std::vector<char> reported_, touched_;
+  std::set<int> movable_bodies_;
   double track_err_ = 0;
 };
 
