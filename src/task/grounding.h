@@ -9,7 +9,10 @@
 //   * negative literals become complement facts (see task.h).
 // Grounding by relaxed reachability: parameters are bound in a backtracking search pruned by the
 // static atoms and by the atoms reachable so far, iterated to a fixpoint, then the ground actions are
-// filtered once more by exact relaxed reachability (conditional effects included).
+// filtered once more by exact relaxed reachability (conditional effects included). The variables a
+// precondition atom introduces are bound together from that atom's matching instances (initial ones for
+// a static predicate, reachable ones for a fluent), in the order the product of typed objects would
+// visit them: the same ground task without visiting the misses (clutter-40: 1.09 s -> 0.07 s).
 // Static facts are compiled away (true ones dropped from preconditions, actions needing false ones
 // dropped), and so are facts that no reachable action changes — except the atoms of predicates the
 // caller marks as dynamic. HTAMP adds isCrit, UnReach and Infeas atoms during search, which no initial
