@@ -24,6 +24,9 @@ int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, 
                 std::optional<int> held_grasp, bool* placed, std::set<std::string>* blockers,
                 std::set<std::string>* pick_blockers) {
   if (placed) *placed = false;
+  // An object's start slot is where the problem has it: never sampled (every state that has the object
+  // there means that pose).
+  if (ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Initial) return -1;
   const SlotParams& sp = ctx.slots.params();
   const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
   const bool away = ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away;

@@ -14,6 +14,7 @@
 #include "scene/clutter.h"
 #include "tamp/htamp_planner.h"
 #include "tamp/lazy_motion.h"
+#include "tamp/relaxed_geometric_reasoning.h"
 #include "task/successor.h"
 
 namespace htamp::tamp {
@@ -56,14 +57,23 @@ task::ActionId move_to_target(const task::Task& t, const std::string& arm, const
   return -1;
 }
 
+// The planner's context for a clutter task: its geometry, a reasoner (seed 1) and the slots.
+struct Context {
+  explicit Context(const ClutterTask& s)
+      : g(s.sym), reasoner(s.cs.problem, yumi(), reasoning::MotionParams{}, 1), slots(g, s.cs.problem, SlotParams{}),
+        ctx{s.cs.problem, g, reasoner, slots, {}, {}} {
+    reasoner.set_arm_reach(s.reaches);
+  }
+  TaskGeometry g;
+  reasoning::Reasoner reasoner;
+  SlotTable slots;
+  HtampContext ctx;
+};
+
 task::TransitionCheck check_move(const ClutterTask& s) {
-  const TaskGeometry g(s.sym);
-  reasoning::Reasoner reasoner(s.cs.problem, yumi(), reasoning::MotionParams{}, 1);
-  reasoner.set_arm_reach(s.reaches);
-  SlotTable slots(g, s.cs.problem, SlotParams{});
-  HtampContext ctx{s.cs.problem, g, reasoner, slots, {}, {}};
+  Context c(s);
   const task::State start = task::initial_state(s.sym.task);
-  LazyMotionValidator validator(ctx, yumi(), start, MotionSettings{});
+  LazyMotionValidator validator(c.ctx, yumi(), start, MotionSettings{});
   const task::ActionId a = move_to_target(s.sym.task, "rarm", "q-red-r");
   EXPECT_GE(a, 0);
   if (a < 0) return {};
@@ -110,6 +120,29 @@ TEST(LazyMotion, AMoveBlockedOnlyByTheOtherArmTeachesNothing) {
   const task::TransitionCheck c = check_move(s);
   EXPECT_FALSE(c.accepted);
   for (task::FactId f : c.facts_to_add) ADD_FAILURE() << "learned " << s.sym.task.fact_name(f);
+}
+
+// Putting an object back where it started never moves its start slot: every state that has the object
+// there means the problem's pose (clutter-15 scene 9 seed 1: a carry back to the start slot resampled it
+// 29 cm away, and the plan's later pick of the object closed on air there).
+TEST(LazyMotion, AnObjectsStartSlotIsNeverResampled) {
+  const ClutterTask s = clutter(true);
+  Context c(s);
+  const TaskGeometry& g = c.g;
+  const reasoning::WorldView world = reasoning::initial_world(s.cs.problem);
+  int checked = 0;
+  for (int o = 0; o < g.num_objects(); ++o)
+    for (int arm = 0; arm < 2; ++arm) {
+      if (!s.reaches[o][arm]) continue;
+      const scene::MovableObject& m = s.cs.problem.movable[o];
+      ASSERT_EQ(g.symbolic().objects[o].slots[0].kind, Slot::Kind::Initial);
+      EXPECT_EQ(sample_slot(c.ctx, world, arm, o, 0, m.pose, std::nullopt), -1) << m.name;
+      const std::optional<geometry::Pose> at = c.slots.pose(o, 0);
+      ASSERT_TRUE(at) << m.name;
+      EXPECT_LT((at->translation() - m.pose.translation()).norm(), 1e-9) << m.name << " start slot moved";
+      ++checked;
+    }
+  EXPECT_GT(checked, 10);
 }
 
 }  // namespace
