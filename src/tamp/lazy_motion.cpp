@@ -319,16 +319,14 @@ bool LazyMotionValidator::realize_move_holding(const Realized& r, const ActionRe
   for (int o : ctx_.slots.rules().zone_occupants(r.world, a.object, a.to_slot))
     out.facts.push_back(g.iscrit(o, a.object, a.to_slot, a.arm));
   if (!out.facts.empty()) return false;
-  // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled; an
-  // object's own start slot keeps its pose.
+  // The slot as sampled, else (it does not fit the grasp held, or no motion reaches it) resampled (an
+  // object's own start slot keeps its pose: sample_slot refuses it).
   std::optional<std::vector<ArmConfig>> path;
   const reasoning::PlaceMotion* place = nullptr;
   std::set<std::string> blockers;
   bool placed = true, other_arm = false;
-  const bool start_slot = g.symbolic().objects[a.object].slots[a.to_slot].kind == Slot::Kind::Initial;
   for (int attempt = 0; attempt <= kSlotResamples && !path; ++attempt) {
     std::optional<Pose> to = ctx_.slots.pose(a.object, a.to_slot);
-    if (start_slot && attempt > 0) break;
     if (!to || attempt > 0) {
       if (sample_slot(ctx_, r.world, a.arm, a.object, a.to_slot, r.world.poses[a.object], grasp, &placed) < 0) break;
       to = ctx_.slots.pose(a.object, a.to_slot);

@@ -23,13 +23,14 @@ std::optional<int> carried_grasp(const Realized* real, const DecodedState& d, co
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,
                 std::optional<int> held_grasp, bool* placed, std::set<std::string>* blockers,
                 std::set<std::string>* pick_blockers) {
-  if (placed) *placed = false;
-  // An object's start slot is where the problem has it: never sampled (every state that has the object
-  // there means that pose).
-  if (ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Initial) return -1;
+  const Slot::Kind kind = ctx.geometry.symbolic().objects[object].slots[slot].kind;
+  // An object's start slot is where the problem has it: a place, never sampled (every state that has the
+  // object there means that pose).
+  if (placed) *placed = kind == Slot::Kind::Initial;
+  if (kind == Slot::Kind::Initial) return -1;
   const SlotParams& sp = ctx.slots.params();
   const uint64_t round = static_cast<uint64_t>(ctx.slots.next_round(object, slot));
-  const bool away = ctx.geometry.symbolic().objects[object].slots[slot].kind == Slot::Kind::Away;
+  const bool away = kind == Slot::Kind::Away;
   bool any_place = false;
   // The tries at the slots' gap; for an away slot none of whose samples was clear, the same tries with
   // tight places (SlotTable::request).

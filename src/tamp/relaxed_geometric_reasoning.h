@@ -54,7 +54,7 @@ class RelaxedGeometricReasoning {
 // Samples a slot's pose for `object` carried by `arm` so that the transfer from `from` works (spatial then
 // manipulation reasoning, up to SlotParams::attempts times); assigns it on success. Shared with the lazy
 // motion planner. Returns the transfer grasp, or -1 (always for an object's start slot: its pose is the
-// problem's); `placed` (optional): spatial reasoning found a place;
+// problem's); `placed` (optional): spatial reasoning found a place (a start slot is one);
 // `blockers` (optional): the movable objects in the way of the failed transfers, `pick_blockers` (optional)
 // those of them in the way at the pick.
 int sample_slot(HtampContext& ctx, const WorldView& world, int arm, int object, int slot, const Pose& from,

@@ -308,7 +308,10 @@ class Grounder {
         if (l.args[i].is_variable && static_cast<size_t>(depth_of[l.args[i].index]) < g.first) g.bound_args.push_back(static_cast<int>(i));
     }
     plan.checks.assign(std::max<size_t>(plan.order.size(), 1), {});
+    std::vector<char> generated(plan.literals.size(), 0);  // a generator's matches hold its literal
+    for (const Generator& g : plan.generators) generated[g.literal] = 1;
     for (size_t li = 0; li < plan.literals.size(); ++li) {
+      if (generated[li]) continue;
       int depth = 0;
       for (const Term& t : plan.literals[li].args)
         if (t.is_variable) depth = std::max(depth, depth_of[t.index]);
