@@ -51,8 +51,12 @@ class DisturbanceTrace : public ExecutionObserver {
     }
     report_robot_touches(m, d, step);
     for (int a = 0; a < 2; ++a)
-      for (std::size_t j = 0; j < robot_.arm[a].joint.size(); ++j)
-        track_err_ = std::max(track_err_, std::abs(d->qpos[robot_.arm[a].qpos[j]] - d->ctrl[robot_.arm[a].actuator[j]]));
+      for (std::size_t j = 0; j < robot_.arm[a].joint.size(); ++j) {
+        const double e = std::abs(d->qpos[robot_.arm[a].qpos[j]] - d->ctrl[robot_.arm[a].actuator[j]]);
+        if (e <= track_err_) continue;
+        track_err_ = e;
+        track_joint_ = robot_.arm[a].joint[j];
+      }
     if (inner_) inner_->on_physics_step(m, d, step);
   }
   void on_step_end(const mjModel* m, mjData* d, int step, const std::string& label) override {
@@ -65,8 +69,12 @@ class DisturbanceTrace : public ExecutionObserver {
         std::fprintf(out_, "trace   end of step %d %s: %s moved %+.3f %+.3f %+.3f tilt %.0f\n", step,
                      label.c_str(), problem_.movable[i].name.c_str(), dp.x(), dp.y(), dp.z(), tilt);
     }
-    std::fprintf(out_, "trace step %d %s: max joint tracking error %.4f rad\n", step, label.c_str(), track_err_);
+    const char* joint = track_joint_ >= 0 ? mj_id2name(m, mjOBJ_JOINT, track_joint_) : nullptr;
+    std::fprintf(out_, "trace step %d %s: max joint tracking error %.4f rad (%s)\n", step, label.c_str(), track_err_,
+                 joint ? joint : "-");
     track_err_ = 0;
+    track_joint_ = -1;
+    robot_on_world_.clear();
     ref_ = now;
     reported_.assign(ref_.size(), 0);
     touched_.assign(ref_.size(), 0);
@@ -75,11 +83,23 @@ class DisturbanceTrace : public ExecutionObserver {
 
  private:
   // A robot body (neither the world nor a movable object) in contact with an object, reported once per
-  // object and step unless it is a finger of the hand holding it (both fingers touch a held object).
+  // object and step unless it is a finger of the hand holding it (both fingers touch a held object); and
+  // one in contact with the world's own geoms (the table, fixed objects: a link resting on one cannot
+  // follow its command), once per body and step.
   void report_robot_touches(const mjModel* m, mjData* d, int step) {
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
       if (k.dist > 0) continue;
+      const int b1 = m->geom_bodyid[k.geom1], b2 = m->geom_bodyid[k.geom2];
+      if ((b1 == 0) != (b2 == 0)) {
+        const int robot = b1 == 0 ? b2 : b1;
+        if (!movable_bodies_.count(robot) && robot_on_world_.insert(robot).second) {
+          const char* name = mj_id2name(m, mjOBJ_BODY, robot);
+          const char* fixed = mj_id2name(m, mjOBJ_GEOM, b1 == 0 ? k.geom1 : k.geom2);
+          std::fprintf(out_, "trace t=%.3f step %d: %s touches fixed geom %s (depth %.1f mm)\n", d->time, step,
+                       name ? name : "?", fixed ? fixed : "?", -1000 * k.dist);
+        }
+      }
       for (std::size_t i = 0; i < index_.movable_geom.size(); ++i) {
         const int g = index_.movable_geom[i];
         const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
@@ -115,7 +135,9 @@ class DisturbanceTrace : public ExecutionObserver {
   std::vector<ObjectPose> ref_, start_;
   std::vector<char> reported_, touched_;
   std::set<int> movable_bodies_;
+  std::set<int> robot_on_world_;  // robot bodies reported touching the world this step
   double track_err_ = 0;
+  int track_joint_ = -1;  // model joint id of track_err_
 };
 
 }  // namespace
