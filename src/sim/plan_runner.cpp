@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "plan/problem_hash.h"
+#include "sim/contact_partner.h"
 
 namespace htamp::sim {
 namespace {
@@ -42,7 +43,7 @@ class DisturbanceTrace : public ExecutionObserver {
       for (int c = 0; c < d->ncon; ++c) {
         const mjContact& k = d->contact[c];
         const int g = index_.movable_geom[i];
-        const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
+        const int other = contact_partner(k, g);
         if (other < 0 || k.dist > 1e-3) continue;
         const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
         std::fprintf(out_, " %s", name ? name : "?");
@@ -102,7 +103,7 @@ class DisturbanceTrace : public ExecutionObserver {
       }
       for (std::size_t i = 0; i < index_.movable_geom.size(); ++i) {
         const int g = index_.movable_geom[i];
-        const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
+        const int other = contact_partner(k, g);
         if (other < 0 || touched_[i]) continue;
         const int body = m->geom_bodyid[other];
         if (body == 0 || movable_bodies_.count(body) || holds(m, d, static_cast<int>(i))) continue;
@@ -119,7 +120,7 @@ class DisturbanceTrace : public ExecutionObserver {
     int fingers = 0;
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
-      const int other = k.geom1 == g ? k.geom2 : k.geom2 == g ? k.geom1 : -1;
+      const int other = contact_partner(k, g);
       if (other < 0) continue;
       const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
       if (name && std::strstr(name, "finger")) ++fingers;

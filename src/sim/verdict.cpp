@@ -6,6 +6,8 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "sim/contact_partner.h"
+
 namespace htamp::sim {
 namespace {
 
@@ -78,7 +80,7 @@ class Judge {
     for (int i = 0; i < d_->ncon; ++i) {
       const mjContact& c = d_->contact[i];
       if (c.dist > 1e-3) continue;
-      if ((c.geom1 == geom_a && c.geom2 == geom_b) || (c.geom1 == geom_b && c.geom2 == geom_a)) return true;
+      if (contact_partner(c, geom_a) == geom_b) return true;
     }
     return false;
   }
@@ -89,7 +91,7 @@ class Judge {
     for (int i = 0; i < d_->ncon; ++i) {
       const mjContact& c = d_->contact[i];
       if (c.dist > 1e-3) continue;
-      int other = c.geom1 == geom ? c.geom2 : c.geom2 == geom ? c.geom1 : -1;
+      const int other = contact_partner(c, geom);
       if (other >= 0 && m_->geom_bodyid[other] == body) return true;
     }
     return false;
@@ -98,7 +100,7 @@ class Judge {
     for (int i = 0; i < d_->ncon; ++i) {
       const mjContact& c = d_->contact[i];
       if (c.dist > 1e-3) continue;
-      int other = c.geom1 == geom ? c.geom2 : c.geom2 == geom ? c.geom1 : -1;
+      const int other = contact_partner(c, geom);
       if (other >= 0 && robot_.is_robot_body[m_->geom_bodyid[other]]) return true;
     }
     return false;
