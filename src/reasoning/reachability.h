@@ -18,7 +18,7 @@ namespace htamp::reasoning {
 struct MotionParams {
   double step = 0.01;     // m between waypoints of straight TCP lines
   double lift = 0.06;     // m the object is raised after the grasp (and lowered before a release)
-  int ik_attempts = 40;   // restarts for the grasp / pre-place IK
+  int ik_attempts = 24;   // restarts for the grasp / pre-place IK
   int ik_postures = 2;    // distinct IK postures tried per pose
   int max_grasps = 20;    // grasps considered per object (the paper's 20 pre-grasp poses)
   // Every straight line (approach, lift, descent, retreat) and every grasp or place posture keeps the
