@@ -18,7 +18,9 @@ namespace htamp::reasoning {
 struct MotionParams {
   double step = 0.01;     // m between waypoints of straight TCP lines
   double lift = 0.06;     // m the object is raised after the grasp (and lowered before a release)
-  int ik_attempts = 24;   // restarts for the grasp / pre-place IK
+  // Restarts for the grasp / pre-place IK. In clutter 43 % of the grasp IK calls find no posture and spend
+  // them all: 40 made clutter-40 planning 30 % slower without more plans holding (docs/tamp.md).
+  int ik_attempts = 24;
   int ik_postures = 2;    // distinct IK postures tried per pose
   int max_grasps = 20;    // grasps considered per object (the paper's 20 pre-grasp poses)
   // Every straight line (approach, lift, descent, retreat) and every grasp or place posture keeps the
