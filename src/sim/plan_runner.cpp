@@ -27,7 +27,13 @@ class DisturbanceTrace : public ExecutionObserver {
     start_ = ref_;
     reported_.assign(ref_.size(), 0);
     touched_.assign(ref_.size(), 0);
-    for (int b : index_.movable_body) movable_bodies_.insert(b);
+    object_of_geom_.assign(m->ngeom, -1);
+    for (std::size_t i = 0; i < index_.movable_geom.size(); ++i) object_of_geom_[index_.movable_geom[i]] = static_cast<int>(i);
+    finger_body_.assign(m->nbody, 0);
+    for (int b = 0; b < m->nbody; ++b) {
+      const char* name = mj_id2name(m, mjOBJ_BODY, b);
+      finger_body_[b] = name && std::strstr(name, "finger");
+    }
     if (inner_) inner_->on_start(m, d);
   }
   void on_physics_step(const mjModel* m, mjData* d, int step) override {
@@ -75,7 +81,7 @@ class DisturbanceTrace : public ExecutionObserver {
                  joint ? joint : "-");
     track_err_ = 0;
     track_joint_ = -1;
-    robot_on_world_.clear();
+    robot_on_fixed_.clear();
     ref_ = now;
     reported_.assign(ref_.size(), 0);
     touched_.assign(ref_.size(), 0);
@@ -83,49 +89,38 @@ class DisturbanceTrace : public ExecutionObserver {
   }
 
  private:
-  // A robot body (neither the world nor a movable object) in contact with an object, reported once per
-  // object and step unless it is a finger of the hand holding it (both fingers touch a held object); and
-  // one in contact with the world's own geoms (the table, fixed objects: a link resting on one cannot
-  // follow its command), once per body and step.
+  // A robot body in contact with an object, reported once per object and step unless the object is held
+  // (two contacts with fingers); and one in contact with the table or a fixed object (a link resting on
+  // one cannot follow its command), once per body and step.
   void report_robot_touches(const mjModel* m, mjData* d, int step) {
+    finger_contacts_.assign(index_.movable_geom.size(), 0);
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& k = d->contact[c];
+      const int o1 = object_of_geom_[k.geom1], o2 = object_of_geom_[k.geom2];
+      if (o1 >= 0 && finger_body_[m->geom_bodyid[k.geom2]]) ++finger_contacts_[o1];
+      if (o2 >= 0 && finger_body_[m->geom_bodyid[k.geom1]]) ++finger_contacts_[o2];
+    }
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& k = d->contact[c];
       if (k.dist > 0) continue;
-      const int b1 = m->geom_bodyid[k.geom1], b2 = m->geom_bodyid[k.geom2];
-      if ((b1 == 0) != (b2 == 0)) {
-        const int robot = b1 == 0 ? b2 : b1;
-        if (!movable_bodies_.count(robot) && robot_on_world_.insert(robot).second) {
-          const char* name = mj_id2name(m, mjOBJ_BODY, robot);
-          const char* fixed = mj_id2name(m, mjOBJ_GEOM, b1 == 0 ? k.geom1 : k.geom2);
+      for (const auto& [mine, other] : {std::pair{k.geom1, k.geom2}, std::pair{k.geom2, k.geom1}}) {
+        const int body = m->geom_bodyid[other];
+        if (!robot_.is_robot_body[body]) continue;
+        const int object = object_of_geom_[mine];
+        if (object >= 0) {
+          if (touched_[object] || finger_contacts_[object] >= 2) continue;
+          touched_[object] = 1;
+          const char* name = mj_id2name(m, mjOBJ_BODY, body);
+          std::fprintf(out_, "trace t=%.3f step %d: %s touched by %s (depth %.1f mm)\n", d->time, step,
+                       problem_.movable[object].name.c_str(), name ? name : "?", -1000 * k.dist);
+        } else if (!robot_.is_robot_body[m->geom_bodyid[mine]] && robot_on_fixed_.insert(body).second) {
+          const char* name = mj_id2name(m, mjOBJ_BODY, body);
+          const char* fixed = mj_id2name(m, mjOBJ_GEOM, mine);
           std::fprintf(out_, "trace t=%.3f step %d: %s touches fixed geom %s (depth %.1f mm)\n", d->time, step,
                        name ? name : "?", fixed ? fixed : "?", -1000 * k.dist);
         }
       }
-      for (std::size_t i = 0; i < index_.movable_geom.size(); ++i) {
-        const int g = index_.movable_geom[i];
-        const int other = contact_partner(k, g);
-        if (other < 0 || touched_[i]) continue;
-        const int body = m->geom_bodyid[other];
-        if (body == 0 || movable_bodies_.count(body) || holds(m, d, static_cast<int>(i))) continue;
-        touched_[i] = 1;
-        const char* name = mj_id2name(m, mjOBJ_BODY, body);
-        std::fprintf(out_, "trace t=%.3f step %d: %s touched by %s (depth %.1f mm)\n", d->time, step,
-                     problem_.movable[i].name.c_str(), name ? name : "?", -1000 * k.dist);
-      }
     }
-  }
-  // Both fingers of one hand touch the object: it is held.
-  bool holds(const mjModel* m, mjData* d, int object) const {
-    const int g = index_.movable_geom[object];
-    int fingers = 0;
-    for (int c = 0; c < d->ncon; ++c) {
-      const mjContact& k = d->contact[c];
-      const int other = contact_partner(k, g);
-      if (other < 0) continue;
-      const char* name = mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[other]);
-      if (name && std::strstr(name, "finger")) ++fingers;
-    }
-    return fingers >= 2;
   }
 
   const scene::Problem& problem_;
@@ -135,8 +130,10 @@ class DisturbanceTrace : public ExecutionObserver {
   std::FILE* out_;
   std::vector<ObjectPose> ref_, start_;
   std::vector<char> reported_, touched_;
-  std::set<int> movable_bodies_;
-  std::set<int> robot_on_world_;  // robot bodies reported touching the world this step
+  std::vector<int> object_of_geom_;  // movable object index per geom, -1
+  std::vector<char> finger_body_;    // per body: a finger (its name says so)
+  std::vector<int> finger_contacts_; // per object: contacts with fingers at this physics step
+  std::set<int> robot_on_fixed_;     // robot bodies reported touching the table or a fixed object this step
   double track_err_ = 0;
   int track_joint_ = -1;  // model joint id of track_err_
 };

@@ -1,11 +1,14 @@
 // The execution trace (RunOptions::trace, `htamp execute --trace`) names what holds an arm back: a
 // forearm driven onto the table is reported touching the table's geom, and the step's tracking error
-// names the joint that lags. A plan that stays clear of the table reports neither.
+// names the joint that lags. A plan that stays clear of the table reports neither, and objects resting in
+// the tray or on a shelf are not robot touches.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
+#include "core/file.h"
 #include "plan/path_timing.h"
 #include "plan/problem_hash.h"
 #include "scene/problem_yaml.h"
@@ -23,15 +26,11 @@ scene::Problem clear_table() {
   return p;
 }
 
-// The right arm from its start to `to` in one timed trajectory; the trace's text.
-std::string traced_run(const geometry::ArmConfig& to) {
-  const scene::Problem p = clear_table();
+// The trace's text of `steps` run on `p`.
+std::string traced_run(const scene::Problem& p, std::vector<plan::PlanStep> steps) {
   plan::HybridPlan plan;
   plan.problem = {p.name, plan::problem_hash(p)};
-  geometry::ArmConfig from;
-  for (int j = 0; j < geometry::kArmDof; ++j) from[j] = p.start.right[j];
-  plan.steps.push_back(plan::timed_path(geometry::Arm::Right, {from, to}));
-  plan.steps.back().action = "(move rarm)";
+  plan.steps = std::move(steps);
   std::FILE* trace = std::tmpfile();
   RunOptions ro;
   ro.trace = trace;
@@ -44,6 +43,16 @@ std::string traced_run(const geometry::ArmConfig& to) {
   while (std::fgets(buf, sizeof buf, trace)) text += buf;
   std::fclose(trace);
   return text;
+}
+
+// The right arm from its start to `to` in one timed trajectory on the cleared one-box table.
+std::string traced_run(const geometry::ArmConfig& to) {
+  const scene::Problem p = clear_table();
+  geometry::ArmConfig from;
+  for (int j = 0; j < geometry::kArmDof; ++j) from[j] = p.start.right[j];
+  plan::PlanStep move = plan::timed_path(geometry::Arm::Right, {from, to});
+  move.action = "(move rarm)";
+  return traced_run(p, {move});
 }
 
 TEST(DisturbanceTrace, NamesTheTableUnderAForearmAndTheLaggingJoint) {
@@ -64,6 +73,24 @@ TEST(DisturbanceTrace, ReportsNoTableContactForAnArmInTheAir) {
   for (int j = 0; j < geometry::kArmDof; ++j) up[j] = p.start.right[j];
   up[1] += 0.2;  // the shoulder lifts the whole arm
   const std::string text = traced_run(up);
+  EXPECT_EQ(text.find("touches fixed geom"), std::string::npos) << text;
+  EXPECT_NE(text.find("max joint tracking error"), std::string::npos) << text;
+}
+
+// An object resting in the tray touches a fixed body, not the robot: a plan that only waits reports no
+// robot touch.
+TEST(DisturbanceTrace, ObjectsOnFixedObjectsAreNotTouchedByTheRobot) {
+  // The tray/shelf scene with A standing in the tray.
+  std::string yaml = read_text_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml");
+  const std::string a_at = "position: [0.523, -0.43], mass: 0.15";
+  ASSERT_NE(yaml.find(a_at), std::string::npos);
+  yaml.replace(yaml.find(a_at), a_at.size(), "position: [0.50, 0.42], on: tray, mass: 0.15");
+  const scene::Problem p = scene::load_problem_string(yaml, "tray_shelf_a_in_tray.yaml");
+  plan::PlanStep wait;
+  wait.kind = plan::StepKind::Wait;
+  wait.duration = 0.5;
+  const std::string text = traced_run(p, {wait});
+  EXPECT_EQ(text.find("touched by"), std::string::npos) << text;
   EXPECT_EQ(text.find("touches fixed geom"), std::string::npos) << text;
   EXPECT_NE(text.find("max joint tracking error"), std::string::npos) << text;
 }
