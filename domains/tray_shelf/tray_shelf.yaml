@@ -17,7 +17,9 @@
 name: tray_shelf
 description: "HTAMP paper Fig. 1: A, B and I onto the tray, C into shelf 2; both arms must collaborate."
 
-grasps: {top: true, side: true, side_heights: [0.5, 0.8], cylinder_side_directions: 8}
+# Shifted top grasps (docs/problem-format.md): A lowered beside the taller I in the tray with the hand's
+# body over the tray's wall instead of over I.
+grasps: {top: true, side: true, side_heights: [0.5, 0.8], cylinder_side_directions: 8, top_offsets: [0, -1, 1]}
 
 fixed:
   - name: tray

@@ -5,7 +5,7 @@
 name: tray_shelf_mirrored
 description: "HTAMP paper Fig. 1 mirrored left-right: the arms swap roles."
 
-grasps: {top: true, side: true, side_heights: [0.5, 0.8], cylinder_side_directions: 8}
+grasps: {top: true, side: true, side_heights: [0.5, 0.8], cylinder_side_directions: 8, top_offsets: [0, -1, 1]}
 
 fixed:
   - name: tray

@@ -5,7 +5,7 @@
 name: tray_shelf_shifted
 description: "HTAMP paper Fig. 1 with the objects shifted by 2 cm."
 
-grasps: {top: true, side: true, side_heights: [0.5, 0.8], cylinder_side_directions: 8}
+grasps: {top: true, side: true, side_heights: [0.5, 0.8], cylinder_side_directions: 8, top_offsets: [0, -1, 1]}
 
 fixed:
   - name: tray

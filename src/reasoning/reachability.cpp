@@ -194,7 +194,9 @@ std::vector<int> candidate_grasps(Arm arm, const Pose& world_T_object, const std
     const Eigen::Vector3d a = world_T_object.linear() * grasps[i].approach();
     double score;
     if (grasps[i].kind == scene::Grasp::Kind::Top) {
-      score = 0;  // straight down: always natural
+      // Straight down: always natural; shifted across the fingers: after every centred grasp (for tight
+      // places beside a taller neighbour).
+      score = grasps[i].shift == 0 ? 0.0 : 2.0;
     } else {
       const Eigen::Vector2d ah = a.head<2>().normalized();
       const double angle = std::acos(std::clamp(ah.dot(to_object), -1.0, 1.0));

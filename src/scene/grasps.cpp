@@ -88,11 +88,28 @@ std::vector<Grasp> object_grasps(const MovableObject& o, const GraspPolicy& poli
       const Eigen::Vector3d closing(std::cos(yaw), std::sin(yaw), 0);
       const double width = o.shape == ShapeKind::Box ? (k % 2 == 0 ? o.size.x() : o.size.y()) : o.size.x();
       if (!graspable_width(width, g)) continue;
-      const Eigen::Vector3d position(0, 0, 0.5 * h - tcp_depth(h, g));
-      for (int roll = 0; roll < 2; ++roll) {
-        const Eigen::Vector3d x = roll == 0 ? closing : Eigen::Vector3d(-closing);
-        make(Grasp::Kind::Top, grasp_name("top", -1, yaw, roll), tcp_frame(position, -up, x), width,
-             position.z() + 0.5 * h);
+      // Across the fingers' plane: the top face's half extent less the fingers' half width.
+      const Eigen::Vector3d across(-std::sin(yaw), std::cos(yaw), 0);
+      const double across_half = 0.5 * (o.shape == ShapeKind::Box ? (k % 2 == 0 ? o.size.y() : o.size.x()) : 0.0);
+      const double max_shift = std::max(0.0, across_half - g.finger_half_width);
+      std::vector<double> shifts;
+      for (double f : policy.top_offsets) {
+        const double d = f * max_shift;
+        if (std::none_of(shifts.begin(), shifts.end(), [&](double u) { return std::abs(u - d) < 1e-6; })) shifts.push_back(d);
+      }
+      for (double d : shifts) {
+        const Eigen::Vector3d position = Eigen::Vector3d(0, 0, 0.5 * h - tcp_depth(h, g)) + d * across;
+        for (int roll = 0; roll < 2; ++roll) {
+          const Eigen::Vector3d x = roll == 0 ? closing : Eigen::Vector3d(-closing);
+          std::string name = grasp_name("top", -1, yaw, roll);
+          if (d != 0) {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "_s%+.0fmm", 1000 * d);
+            name += buf;
+          }
+          make(Grasp::Kind::Top, name, tcp_frame(position, -up, x), width, position.z() + 0.5 * h);
+          out.back().shift = d;
+        }
       }
     }
   }

@@ -45,6 +45,7 @@ struct Grasp {
   double width = 0;                   // object width between the fingers (m)
   double opening = 0;                 // per-finger opening to approach with (m)
   double height = 0;                  // TCP height above the object's bottom (m)
+  double shift = 0;                   // top grasps: TCP off the top face's centre across the fingers (m)
   double pregrasp_distance = 0.06;
 
   Eigen::Vector3d approach() const { return object_T_tcp.linear().col(2); }  // in the object frame

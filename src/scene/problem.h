@@ -100,6 +100,10 @@ struct GraspPolicy {
   // Approach directions sampled around the vertical axis for a cylinder's side grasp (a box always uses
   // its four faces).
   int cylinder_side_directions = 8;
+  // Top grasps also shifted across the fingers' plane, as fractions of the largest shift that keeps the
+  // fingers on the top face (-1 .. 1; 0 the centred grasp): a hand lowering a box beside a taller
+  // neighbour then overhangs the other side (a packed tray), not the neighbour.
+  std::vector<double> top_offsets{0.0};
 };
 
 struct MovableObject {

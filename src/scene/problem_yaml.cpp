@@ -55,13 +55,18 @@ void read_table(const Reader& r, const YAML::Node& n, Table& t) {
 
 GraspPolicy read_grasps(const Reader& r, const YAML::Node& n, GraspPolicy g) {
   r.require_map(n, "grasps");
-  r.check_keys(n, {"top", "side", "side_heights", "cylinder_side_directions"}, "grasps");
+  r.check_keys(n, {"top", "side", "side_heights", "cylinder_side_directions", "top_offsets"}, "grasps");
   if (n["top"]) g.top = r.boolean(n["top"], "grasps top");
   if (n["side"]) g.side = r.boolean(n["side"], "grasps side");
   if (n["side_heights"]) {
     g.side_heights = r.numbers(n["side_heights"], "grasps side_heights", 1, 32);
     for (double h : g.side_heights)
       if (h < 0 || h > 1) r.fail(n["side_heights"], "grasps side_heights are fractions of the height, in [0, 1]");
+  }
+  if (n["top_offsets"]) {
+    g.top_offsets = r.numbers(n["top_offsets"], "grasps top_offsets", 1, 9);
+    for (double f : g.top_offsets)
+      if (f < -1 || f > 1) r.fail(n["top_offsets"], "grasps top_offsets are fractions of the largest shift, in [-1, 1]");
   }
   if (n["cylinder_side_directions"]) {
     g.cylinder_side_directions = r.integer(n["cylinder_side_directions"], "grasps cylinder_side_directions");
@@ -409,6 +414,7 @@ void write_grasps(YAML::Emitter& out, const GraspPolicy& g) {
   out << YAML::Key << "side" << YAML::Value << g.side;
   out << YAML::Key << "side_heights" << YAML::Value << YAML::Flow << g.side_heights;
   out << YAML::Key << "cylinder_side_directions" << YAML::Value << g.cylinder_side_directions;
+  if (g.top_offsets != std::vector<double>{0.0}) out << YAML::Key << "top_offsets" << YAML::Value << YAML::Flow << g.top_offsets;
   out << YAML::EndMap;
 }
 

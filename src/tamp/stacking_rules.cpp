@@ -108,10 +108,11 @@ void StackingRules::constrain_by_regions(int object, int slot, int arm, reasonin
 // first cell where no other object has a slot standing directly (so the capacity holds and the first
 // objects leave room for the others). Across the cells the object stands in the middle (kPackedPlay):
 // sampled anywhere, a box in a tray 16 mm wider than it may end a fraction of a millimetre from a wall,
-// where the few millimetres a hand-over adds to the grasp tip it onto the wall. Along them the slack is
-// left to the samples: the hand placing an object beside one already there needs it between them.
+// where the few millimetres a hand-over adds to the grasp tip it onto the wall. Along them the footprint
+// keeps kPackedWallMargin from the region's ends, for the same reason, and the rest of the slack is left
+// to the samples: the hand placing an object beside one already there needs it between them.
 void StackingRules::pack(const scene::Region& region, int object, reasoning::PlacementRequest& r) const {
-  r.gap = std::min(r.gap, kPackedGap);
+  r.gap = 0;  // the cells keep the objects apart; the room a hand needs between them is the motion checks
   const int axis = region.size.x() >= region.size.y() ? 0 : 1;
   const int cells = region.capacity;
   Eigen::Vector2d cell = region.size;
@@ -132,11 +133,13 @@ void StackingRules::pack(const scene::Region& region, int object, reasoning::Pla
   for (int c = 0; c < cells; ++c) {
     if (used[c]) continue;
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-    offset[axis] = (c + 0.5) * cell[axis] - 0.5 * region.size[axis];
+    const double lo = c == 0 ? kPackedWallMargin : 0.0, hi = c == cells - 1 ? kPackedWallMargin : 0.0;
+    offset[axis] = (c + 0.5) * cell[axis] - 0.5 * region.size[axis] + 0.5 * (lo - hi);
     r.center = (region.pose * offset).head<2>();
     r.size = cell;
+    r.size[axis] -= lo + hi;
     r.samples = samples;
-    r.sample_size = cell;
+    r.sample_size = r.size;
     (*r.sample_size)[1 - axis] = std::min(cell[1 - axis], 2 * kPackedPlay);
     break;
   }

@@ -6,7 +6,7 @@
 //
 // Sampling: an OnTop slot on the bottom object's top face at the bottom's slot pose, a Handover slot inside
 // its zone (slots of other objects in the same zone may overlap it: the zone lets one object in at a
-// time); goal slots in regions with a capacity are packed (kPackedGap) and refused beyond the capacity;
+// time); goal slots in regions with a capacity are packed (one cell each) and refused beyond the capacity;
 // in hand-over scenes away slots keep out of the zones and the goal regions.
 #pragma once
 
@@ -20,7 +20,9 @@
 
 namespace htamp::tamp {
 
-constexpr double kPackedGap = 0.004;  // m between slots in a region with a capacity (tray surface)
+// m a packed slot's footprint keeps from the region's ends (tray walls): the in-hand error along the
+// fingers' plane, which closing does not centre, is 1-3 mm after a hand-over.
+constexpr double kPackedWallMargin = 0.003;
 constexpr double kPackedPlay = 0.0015;  // m a packed slot's centre strays from the middle across the cells
 
 class StackingRules {

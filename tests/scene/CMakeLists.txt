@@ -1,6 +1,6 @@
 # scene layer tests: problem format (load/validate/write), generators, grasps, and the proofs of the
 # paper's scene constraints (IK from geometry, collision checks from collision).
-add_executable(scene_format_test problem_yaml_test.cpp clutter_test.cpp)
+add_executable(scene_format_test problem_yaml_test.cpp clutter_test.cpp grasps_test.cpp)
 target_link_libraries(scene_format_test PRIVATE htamp_scene GTest::gtest_main)
 gtest_discover_tests(scene_format_test)
 

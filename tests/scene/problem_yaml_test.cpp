@@ -135,6 +135,7 @@ TEST(ProblemYaml, BadInputIsReportedWithFileAndLine) {
       {"infinite position", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [-.inf, -0.2]}"), 5, "position must be a finite number"},
       {"infinite friction", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], friction: .inf}"), 5, "friction must be a finite number"},
       {"infinite yaw", with_line(5, "  - {name: A, size: [0.04, 0.04, 0.1], position: [0.45, -0.2], yaw: .inf}"), 5, "yaw must be a finite number"},
+      {"top grasp shift beyond the face", "grasps: {top_offsets: [0, 1.5]}\n" + with_line(0, ""), 1, "top_offsets are fractions"},
       {"negative region size", with_line(3, "  - {name: middle, center: [0.40, 0.0], size: [-0.05, 0.05]}"), 3, "size must be positive"},
       // Goals that cannot hold together: refused at the second literal, naming the first.
       {"one object on two objects",

@@ -92,7 +92,8 @@ TEST(SlotTable, AnOnTopSlotFollowsItsBottomAndOtherSlotsAreOccupants) {
 
 // The tray holds two objects side by side along its long side (y); across it (x) A's footprint leaves
 // 8 mm to each wall. Sampled anywhere, A could stand a fraction of a millimetre from a wall, where the
-// millimetres physics adds to a hand-over tip it onto the wall: every sample keeps nearly all 8 mm.
+// millimetres physics adds to a hand-over tip it onto the wall: every sample keeps nearly all 8 mm, and
+// kPackedWallMargin from the tray's end.
 TEST(SlotTable, APackedSlotStandsInTheMiddleAcrossTheTray) {
   const scene::Problem p = scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml");
   SymbolicOptions so;
@@ -118,6 +119,8 @@ TEST(SlotTable, APackedSlotStandsInTheMiddleAcrossTheTray) {
     EXPECT_TRUE(scene::footprint_inside(scene::solid_at(box, at.pose), tray.pose, tray.size, 1e-9));
     EXPECT_GE(wall_room - std::abs(local.x()), wall_room - kPackedPlay - 1e-9) << "seed " << seed;
     EXPECT_LE(std::abs(local.x()), kPackedPlay + 1e-9) << "seed " << seed;
+    // Along the tray, the footprint keeps its margin from the end wall of its cell.
+    EXPECT_LE(std::abs(local.y()) + 0.5 * box.size.y(), 0.5 * tray.size.y() - kPackedWallMargin + 1e-9) << "seed " << seed;
   }
   EXPECT_EQ(sampled, 20);
 }
