@@ -26,6 +26,7 @@ struct WitnessOptions {
     motion.object_shrink = 0.001;
     motion.clearance = 0.0;
     motion.ik_attempts = 40;  // the benchmark's scenes were witnessed with these restarts: they stay the same
+    rrt.held_joint_speed = rrt.free_joint_speed;  // the witnesses were proven in MuJoCo at this speed
   }
   uint64_t seed = 1;             // IK restarts, placements and RRT-Connect queries derive from it
   // The reasoner's queries. Objects keep their size (the collision world's 1 mm against touching

@@ -359,7 +359,7 @@ bool LazyMotionValidator::realize_move_holding(const Realized& r, const ActionRe
   const reasoning::PlaceMotion& pl = *place;
   const Pose to = *ctx_.slots.pose(a.object, a.to_slot);
   const std::string& name = ctx_.problem.movable[a.object].name;
-  out.steps.push_back(trajectory(a.arm, *path, settings_.free_joint_speed, label, name));
+  out.steps.push_back(trajectory(a.arm, *path, settings_.held_joint_speed, label, name));
   out.steps.push_back(trajectory(a.arm, pl.descend, settings_.slow_joint_speed, label, name));
   out.next.world.arm[a.arm] = pl.descend.back();
   out.next.world.poses[a.object] = to;

@@ -29,6 +29,9 @@ struct MotionSettings {
   uint64_t seed = 1;
   double free_joint_speed = 0.8;   // rad/s, free motions
   double slow_joint_speed = 0.35;  // rad/s, approach, lift, descent, retreat
+  // rad/s, free motions carrying an object: at the corners of a faster joint-space path the friction grasp
+  // lets the part turn in the hand by several degrees (tray/shelf: A and C set down tilted).
+  double held_joint_speed = 0.4;
   // Movable objects shrink by this much in the free-motion (RRT-Connect) scene. Less than the reasoning's
   // MotionParams::object_shrink: a free motion that grazes a neighbour slides along it and drags or tips
   // it in physics.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "../yumi_model.h"
 #include "scene/clutter.h"
@@ -24,11 +25,17 @@ using htamp::testing::yumi;
 
 bool starts_with(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 
-TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
-  const script::PickPlaceScene s = script::make_pick_place_scene(1);
+// The scripted pick-and-place scene 1, planned with seed 1.
+struct PickPlaceRun {
+  script::PickPlaceScene s = script::make_pick_place_scene(1);
   HtampOptions o;
-  o.seed = 1;
-  const HtampResult r = solve_htamp(s.problem, yumi(), o);
+  HtampResult r = solve_htamp(s.problem, yumi(), o);
+};
+
+TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
+  const PickPlaceRun run;
+  const script::PickPlaceScene& s = run.s;
+  const HtampResult& r = run.r;
   ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
   ASSERT_EQ(r.plan.size(), 4u);
   EXPECT_TRUE(starts_with(r.plan[0], "(move rarm"));
@@ -41,6 +48,32 @@ TEST(Htamp, PickPlaceIsSolvedAndHoldsInPhysics) {
   const sim::Verdict v = runner.run(plan, "plan.json");
   EXPECT_TRUE(v.goal_met);
   EXPECT_TRUE(v.success()) << sim::verdict_to_json(v);
+}
+
+// Free motions carrying an object keep to MotionSettings::held_joint_speed, slower than the empty arm's:
+// a friction grasp lets a part turn in the hand at the corners of a fast joint-space path.
+TEST(Htamp, CarriedObjectsMoveAtTheHeldSpeed) {
+  const PickPlaceRun run;
+  const HtampOptions& o = run.o;
+  const HtampResult& r = run.r;
+  ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
+  ASSERT_LT(o.rrt.held_joint_speed, o.rrt.free_joint_speed);
+  double carried_peak = 0, free_peak = 0;
+  for (const plan::PlanStep& step : r.hybrid.steps) {
+    if (step.kind != plan::StepKind::Trajectory) continue;
+    const bool carry = starts_with(step.action, "(moveholding") && !step.object.empty();
+    const bool free = starts_with(step.action, "(move ");
+    for (size_t i = 1; i < step.times.size(); ++i)
+      for (size_t j = 0; j < step.positions[i].size(); ++j) {
+        const double v = std::abs(step.positions[i][j] - step.positions[i - 1][j]) / (step.times[i] - step.times[i - 1]);
+        if (carry) carried_peak = std::max(carried_peak, v);
+        if (free) free_peak = std::max(free_peak, v);
+      }
+  }
+  // The carry's free motion reaches its limit (the descent at the end is slower still); the empty arm's is faster.
+  EXPECT_GT(carried_peak, 0.5 * o.rrt.held_joint_speed);
+  EXPECT_LE(carried_peak, o.rrt.held_joint_speed * 1.02);
+  EXPECT_GT(free_peak, o.rrt.held_joint_speed * 1.02);
 }
 
 TEST(Htamp, SameSeedSamePlan) {
