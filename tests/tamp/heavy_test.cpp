@@ -73,11 +73,9 @@ TEST(HtampHeavy, ClutterFifteenSucceedsUnderTheFullPhysicsVerdict) {
 
 // The paper's Fig. 1 tray/shelf scene, seed 7: planned with stacking and hand-overs through the middle
 // (C into shelf 2 first, D out of the middle, A, B and I handed from the right arm to the left, B stacked
-// on A), executed in MuJoCo. Asserted: the plan, and the two goal literals the physics verdict finds
-// true — C in shelf 2, I on the tray. Not yet: (on-region A tray) — A ends over the tray's edge, leaning
-// about 20 deg on its wall — and so (on B A), B tilted with it; the full verdict fails (docs/tamp.md,
-// "Status").
-TEST(HtampHeavy, TrayShelfSeedSevenPutsCInShelfTwoAndIOnTheTrayInPhysics) {
+// on A), executed in MuJoCo open loop: every goal literal holds and nothing else is disturbed (the full
+// verdict; results/htamp/tray_shelf has the sweeps over 20 seeds).
+TEST(HtampHeavy, TrayShelfSeedSevenHoldsInPhysics) {
   motion::quiet_ompl_logging();
   const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
   const scene::Problem p = scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml");
@@ -92,13 +90,9 @@ TEST(HtampHeavy, TrayShelfSeedSevenPutsCInShelfTwoAndIOnTheTrayInPhysics) {
   std::printf("tray/shelf seed 7: %zu actions, planning %.3f s, physics %s\n%s\n", r.plan.size(), r.times.total,
               v.success() ? "success" : "failure", sim::verdict_to_json(v).c_str());
   ASSERT_EQ(v.literals.size(), 4u);
-  int asserted = 0;
-  for (const sim::LiteralOutcome& l : v.literals) {
-    if (l.literal == "(on-region A tray)" || l.literal == "(on B A)") continue;
-    EXPECT_TRUE(l.holds) << l.literal << ": " << l.reason;
-    ++asserted;
-  }
-  EXPECT_EQ(asserted, 2);
+  for (const sim::LiteralOutcome& l : v.literals) EXPECT_TRUE(l.holds) << l.literal << ": " << l.reason;
+  EXPECT_TRUE(v.damage.empty()) << sim::verdict_to_json(v);
+  EXPECT_TRUE(v.success());
 }
 
 }  // namespace
