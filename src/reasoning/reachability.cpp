@@ -187,6 +187,7 @@ Eigen::Vector2d shoulder_xy(Arm arm) { return Eigen::Vector2d(0.12, arm == Arm::
 
 std::vector<int> candidate_grasps(Arm arm, const Pose& world_T_object, const std::vector<scene::Grasp>& grasps,
                                   int max_grasps) {
+  constexpr double kFromBehind = 1.75;  // rad off the arm's bearing: a side approach beyond comes from behind
   const Eigen::Vector2d shoulder = shoulder_xy(arm);
   const Eigen::Vector2d to_object = (world_T_object.translation().head<2>() - shoulder).normalized();
   std::vector<std::pair<double, int>> scored;
@@ -194,13 +195,13 @@ std::vector<int> candidate_grasps(Arm arm, const Pose& world_T_object, const std
     const Eigen::Vector3d a = world_T_object.linear() * grasps[i].approach();
     double score;
     if (grasps[i].kind == scene::Grasp::Kind::Top) {
-      // Straight down: always natural; shifted across the fingers: after every centred grasp (for tight
-      // places beside a taller neighbour).
-      score = grasps[i].shift == 0 ? 0.0 : 2.0;
+      // Straight down: always natural; shifted across the fingers: above every side grasp kept (for tight
+      // places beside a taller neighbour), so after every centred grasp.
+      score = grasps[i].shift == 0 ? 0.0 : kFromBehind + 1.0;
     } else {
       const Eigen::Vector2d ah = a.head<2>().normalized();
       const double angle = std::acos(std::clamp(ah.dot(to_object), -1.0, 1.0));
-      if (angle > 1.75) continue;  // the hand would come from behind the object
+      if (angle > kFromBehind) continue;
       score = angle;
     }
     scored.emplace_back(score, static_cast<int>(i));

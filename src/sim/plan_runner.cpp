@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <set>
 
 #include "core/error.h"
@@ -30,10 +29,8 @@ class DisturbanceTrace : public ExecutionObserver {
     object_of_geom_.assign(m->ngeom, -1);
     for (std::size_t i = 0; i < index_.movable_geom.size(); ++i) object_of_geom_[index_.movable_geom[i]] = static_cast<int>(i);
     finger_body_.assign(m->nbody, 0);
-    for (int b = 0; b < m->nbody; ++b) {
-      const char* name = mj_id2name(m, mjOBJ_BODY, b);
-      finger_body_[b] = name && std::strstr(name, "finger");
-    }
+    for (const ResolvedArm& arm : robot_.arm)
+      for (int b : arm.finger_body) finger_body_[b] = 1;
     if (inner_) inner_->on_start(m, d);
   }
   void on_physics_step(const mjModel* m, mjData* d, int step) override {
@@ -131,7 +128,7 @@ class DisturbanceTrace : public ExecutionObserver {
   std::vector<ObjectPose> ref_, start_;
   std::vector<char> reported_, touched_;
   std::vector<int> object_of_geom_;  // movable object index per geom, -1
-  std::vector<char> finger_body_;    // per body: a finger (its name says so)
+  std::vector<char> finger_body_;    // per body: a finger of either hand (the robot binding's)
   std::vector<int> finger_contacts_; // per object: contacts with fingers at this physics step
   std::set<int> robot_on_fixed_;     // robot bodies reported touching the table or a fixed object this step
   double track_err_ = 0;
