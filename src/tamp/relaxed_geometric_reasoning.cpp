@@ -135,6 +135,10 @@ bool RelaxedGeometricReasoning::move_holding(RelaxedWalk& p, const ActionRef& r)
     bool placed = false;
     std::set<std::string> blockers, pick_blockers;
     grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held, &placed, &blockers, &pick_blockers);
+    // Out of reach only with the other arm where it stands now: the relaxed plan may send it home first.
+    if (grasp < 0 && blockers.empty() && pick_blockers.empty() && !reasoning::other_arm_home(w, arm_of(r.arm)))
+      grasp = sample_slot(ctx_, reasoning::with_other_arm_home(w, arm_of(r.arm)), r.arm, r.object, r.to_slot, from, held,
+                          &placed, &blockers, &pick_blockers);
     if (grasp < 0) {
       // In the way only where the relaxed plan carried them: an order the search has to find, not a fact
       // about this arm; their places are sampled again, else nothing is learned.
@@ -164,6 +168,8 @@ bool RelaxedGeometricReasoning::move_holding(RelaxedWalk& p, const ActionRef& r)
     to = ctx_.slots.pose(r.object, r.to_slot);
   } else {
     reasoning::TransferChoice t = ctx_.reasoner.transfer(w, arm_of(r.arm), r.object, from, *to, held);
+    if (!t.ok && t.blockers.empty() && !reasoning::other_arm_home(w, arm_of(r.arm)))
+      t = ctx_.reasoner.transfer(reasoning::with_other_arm_home(w, arm_of(r.arm)), arm_of(r.arm), r.object, from, *to, held);
     if (!t.ok && (held || ctx_.slots.rules().resampled_on_failure(r.object, r.to_slot)) && p.d.slot[r.object] != r.to_slot) {
       // Carried with a grasp that does not fit this slot: the slot moves (nothing stands there).
       t.grasp = sample_slot(ctx_, w, r.arm, r.object, r.to_slot, from, held);

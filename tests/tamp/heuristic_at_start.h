@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../yumi_model.h"
+#include "reasoning/world_view.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/htamp_planner.h"
 #include "task/checked_heuristic.h"
@@ -28,10 +29,13 @@ inline LearnedAtStart learned_at_start(const scene::Problem& p, const SymbolicOp
   reasoner.set_arm_reach(reaches);
   SlotTable slots(g, p, SlotParams{});
   HtampContext ctx{p, g, reasoner, slots, {}, {}};
+  // The start is realized as the planner has it: the arms where the problem puts them.
+  const task::State start = task::initial_state(sym.task);
+  ctx.realized[g.key(start)].world = reasoning::initial_world(p);
   GeometricChecker checker(ctx);
   task::FfHeuristic ff(sym.task);
   task::CheckedRelaxedPlanHeuristic h(sym.task, ff, checker, 20);
-  const task::Evaluation e = h.evaluate(task::initial_state(sym.task));
+  const task::Evaluation e = h.evaluate(start);
   LearnedAtStart out;
   for (task::FactId f : e.learned_facts) out.facts.push_back(sym.task.fact_name(f));
   out.stats = checker.stats();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../yumi_model.h"
+#include "geometry/ik.h"
 #include "heuristic_at_start.h"
 #include "scene/clutter.h"
 #include "scene/problem_yaml.h"
@@ -52,6 +53,27 @@ TEST(RelaxedGeometricReasoning, AGoalRegionNoArmCanCarryToIsUnReach) {
   EXPECT_TRUE(learned(l.facts, "(unreach ", "q-a-g")) << ::testing::PrintToString(l.facts);
   EXPECT_FALSE(learned(l.facts, "(infeas ", "p-a-g")) << ::testing::PrintToString(l.facts);
   EXPECT_GT(l.stats.unreach, 0);
+}
+
+// The other arm waiting over the goal region blocks every way there only until it moves: the relaxed plan
+// may send it home first (as for a reach, Alg. 1 line 5), so nothing about the goal is learned from it.
+TEST(RelaxedGeometricReasoning, TheOtherArmWaitingOverTheGoalIsNotLearned) {
+  script::PickPlaceScene s = script::make_pick_place_scene(1);
+  scene::Region& goal = s.problem.regions.front();
+  goal.size = Eigen::Vector2d(0.06, 0.06);
+  const testing::LearnedAtStart free = learned_at_start(s.problem);
+  ASSERT_FALSE(learned(free.facts, "(infeas ", "p-a-g") || learned(free.facts, "(unreach ", "q-a-g"))
+      << ::testing::PrintToString(free.facts);
+  // The left hand down over the goal's centre, its fingertips 2 cm above the table.
+  geometry::IkRequest req;
+  req.target.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  req.target.translation() = goal.pose.translation() + Eigen::Vector3d(0, 0, 0.02);
+  const geometry::IkResult ik = geometry::IkSolver(yumi(), geometry::Arm::Left).solve(req);
+  ASSERT_TRUE(ik.ok());
+  for (int k = 0; k < 7; ++k) s.problem.start.left[k] = ik.solutions.front()[k];
+  const testing::LearnedAtStart l = learned_at_start(s.problem);
+  EXPECT_FALSE(learned(l.facts, "(infeas ", "p-a-g")) << ::testing::PrintToString(l.facts);
+  EXPECT_FALSE(learned(l.facts, "(unreach ", "q-a-g")) << ::testing::PrintToString(l.facts);
 }
 
 TEST(SlotTable, AnOnTopSlotFollowsItsBottomAndOtherSlotsAreOccupants) {
