@@ -138,7 +138,8 @@ std::string compose_scene_mjcf(const Problem& problem, const std::string& robot_
   // the cylinders rocked and walked off the table while nothing touched them (every physics failure of the
   // clutter sweep before it was a cylinder); with several points they stand.
   tail << "  <option timestep=\"" << options.timestep
-       << "\" cone=\"elliptic\" impratio=\"10\" integrator=\"Euler\"><flag multiccd=\"enable\"/></option>\n";
+       << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"" << options.noslip_iterations
+       << "\" integrator=\"Euler\"><flag multiccd=\"enable\"/></option>\n";
   tail << "  <visual><global offwidth=\"" << options.offscreen_width << "\" offheight=\"" << options.offscreen_height
        << "\"/></visual>\n";
   if (options.grasp_welds && !problem.movable.empty()) {

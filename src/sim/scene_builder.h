@@ -21,6 +21,10 @@ struct SceneBuildOptions {
   // scenes rest still (< 1 mm in 1 s) at both, and 0.004 simulates the 40-object clutter scene about twice
   // as fast, which the >= 10x real-time budget needs.
   double timestep = 0.004;
+  // MuJoCo's noslip solver, run after the main one: its soft contacts otherwise let a friction grasp creep
+  // under a steady load (a 0.15 kg box held 11 mm off its centre turned 6 deg in 40 s of waiting and fell on
+  // the next carry). 0: off.
+  int noslip_iterations = 10;
   bool grasp_welds = true;          // declare the inactive (gripper, object) welds
   int offscreen_width = 1280;       // largest frame a renderer of this model may ask for
   int offscreen_height = 960;

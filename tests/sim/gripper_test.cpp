@@ -3,6 +3,9 @@
 // the middle, as the real Smart Gripper does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "scene/grasps.h"
 #include "script/pick_place.h"
 #include "sim/plan_runner.h"
@@ -126,6 +129,72 @@ TEST(Gripper, ReleaseLowersThePartUntilItRests) {
   EXPECT_GT(searched.tcp_z[6] - searched.tcp_z[7], 0.004);
   EXPECT_LT(std::abs(planned.tcp_z[6] - planned.tcp_z[7]), 0.001);
   EXPECT_NEAR(searched.object_z[7] - half_height, top, 0.001);
+}
+
+}  // namespace
+}  // namespace htamp::sim
+
+namespace htamp::sim {
+namespace {
+
+// The held part's tilt from upright (deg) at the end of every plan step.
+struct TiltProbe : ExecutionObserver {
+  int body = -1;
+  std::vector<double> tilt_deg;
+  void on_step_end(const mjModel*, mjData* d, int, const std::string&) override {
+    const double cz = std::clamp(d->xmat[9 * body + 8], -1.0, 1.0);  // z axis's world z
+    tilt_deg.push_back(std::acos(cz) * 180.0 / M_PI);
+  }
+};
+
+double tilt_after_holding(const script::PickPlaceScene& s, const plan::HybridPlan& lifted, double wait,
+                          int noslip_iterations) {
+  plan::HybridPlan plan = lifted;
+  plan::PlanStep hold;
+  hold.kind = plan::StepKind::Wait;
+  hold.duration = wait;
+  plan.steps.push_back(hold);
+  RunOptions ro;
+  ro.scene.noslip_iterations = noslip_iterations;
+  PlanRunner runner(s.problem, ro);
+  TiltProbe probe;
+  probe.body = mj_name2id(runner.model(), mjOBJ_BODY, s.object.c_str());
+  runner.run(plan, "hold-test", &probe);
+  return probe.tilt_deg.back();
+}
+
+// A heavy box lifted in a grasp 11 mm off its centre of mass (as a shifted top grasp holds it) and held
+// still for 40 s, as an arm waits while the other works: gravity's steady torque about the fingers' axis
+// must not turn it in the grasp. MuJoCo's soft contacts alone let it creep.
+TEST(Gripper, AnOffCentreGraspHoldsAHeavyBoxWhileTheArmWaits) {
+  script::PickPlaceScene s = script::make_pick_place_scene(1);
+  scene::MovableObject& box = s.problem.movable.front();
+  ASSERT_EQ(box.name, s.object);
+  box.size = Eigen::Vector3d(0.044, 0.044, 0.08);  // the tray/shelf scene's A
+  box.mass = 0.15;
+  box.pose.translation().z() = s.problem.table.top_z + 0.5 * box.size.z();
+  script::PickPlaceOptions o;
+  o.seed = 1;
+  const script::PickPlaceScript script = script::script_pick_place(s.problem, s.object, s.goal_region, s.arm, yumi(), o);
+  ASSERT_TRUE(script.ok) << script.message;
+  // Shift the box across the fingers' plane (TCP y), so the jaws close 11 mm from its centre.
+  scene::GraspPolicy top;
+  top.side = false;
+  Eigen::Vector3d across = Eigen::Vector3d::Zero();
+  for (const scene::Grasp& g : scene::object_grasps(box, top))
+    if (g.name == script.grasp) across = (box.pose * g.object_T_tcp).linear().col(1);
+  ASSERT_GT(across.norm(), 0.5) << script.grasp;
+  box.pose.translation() += 0.011 * across;
+  // Open, above, approach, close, lift.
+  plan::HybridPlan lifted = script.plan;
+  ASSERT_GE(lifted.steps.size(), 5u);
+  ASSERT_EQ(lifted.steps[3].command, plan::GripperCommand::Close);
+  lifted.steps.resize(5);
+  lifted.problem.hash = plan::problem_hash(s.problem);
+
+  EXPECT_LT(tilt_after_holding(s, lifted, 40.0, SceneBuildOptions{}.noslip_iterations), 1.0);
+  // Without the noslip solver the same hold creeps (7 deg measured): the test tells the two apart.
+  EXPECT_GT(tilt_after_holding(s, lifted, 40.0, 0), 3.0);
 }
 
 }  // namespace
