@@ -9,6 +9,8 @@
 ;;  * an arm moves from its home configuration (retreat brings it back; putdown ends there, as the
 ;;    executed plan does: release, back off, return home), so Move grounds linearly in the configurations;
 ;;  * putdown needs the object to have been moved (picked-from), so it cannot clear isCrit in place;
+;;  * an arm moves only to a configuration that grasps an object standing where it grasps it: an arm
+;;    waiting at an empty hand-over spot stands in the way of the arm bringing the object there;
 ;;  * stacking (the paper's Stack / UnStack): a position symbol may stand for "on top of object ?b while ?b
 ;;    is at its position ?pb" (static (stack-pos ?p ?b ?pb), (stack-slot ?p)); (covered ?b) while something
 ;;    stands on ?b, and neither pickup nor unstack takes a covered object;
@@ -41,7 +43,8 @@
   (:action move
     :parameters (?r - arm ?h ?q2 - conf)
     :precondition (and (home ?r ?h) (at ?r ?h) (handempty ?r) (arm-conf ?r ?q2) (not (unreach ?r ?q2))
-                       (forall (?o - obj) (not (iscrit ?o ?q2))))
+                       (forall (?o - obj) (not (iscrit ?o ?q2)))
+                       (forall (?o - obj ?p - pos) (imply (grasp-conf ?r ?q2 ?o ?p) (on-surface ?o ?p))))
     :effect (and (not (at ?r ?h)) (at ?r ?q2)))
 
   (:action retreat

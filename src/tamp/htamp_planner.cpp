@@ -8,11 +8,12 @@
 #include "core/error.h"
 #include "core/stopwatch.h"
 #include "tamp/geometric_checker.h"
+#include "tamp/split_carries.h"
 #include "tamp/stacking_symbols.h"
 #include "task/checked_heuristic.h"
 #include "task/ff_heuristic.h"
-#include "task/enforced_hill_climbing.h"
 #include "task/ff_planner.h"
+#include "task/goal_agenda.h"
 #include "task/plan_loops.h"
 #include "task/successor.h"
 
@@ -106,24 +107,24 @@ struct TrialSetting {
   const TaskGeometry& geometry;
   const task::Task& task;
   const task::Deadline& deadline;
+  // The goal entries the climbs take in turn (task::compute_goal_layers): a goal waiting for another's
+  // (B on A, A in the tray) comes after it, so nothing is carried towards it early and parked.
+  const std::vector<std::vector<task::FactId>>& agenda;
 };
 
 enum class TrialEnd { Solved, Timeout, SearchFailed, NoMotions };
 
-// Alg. 3's search: enforced hill-climbing; when it gets stuck, a new trial with freshly sampled geometry.
-// The last trial falls back to FF's complete best-first search.
+// Alg. 3's search: enforced hill-climbing along the goal layers; when it gets stuck, a new trial with
+// freshly sampled geometry. The last trial falls back to FF's complete best-first search.
 task::SearchResult trial_search(const TrialSetting& t, task::Heuristic& heuristic, const task::State& start,
                                 LazyMotionValidator& validator, bool last) {
-  if (!last) {
-    task::EhcOptions eo;
-    eo.deadline = t.deadline;
-    eo.validator = &validator;
-    eo.max_plateau_evaluations = t.options.max_plateau_evaluations;
-    return task::enforced_hill_climbing(t.task, heuristic, start, eo);
-  }
   task::PlannerOptions po;
   po.deadline = t.deadline;
   po.validator = &validator;
+  if (!last) {
+    po.max_plateau_evaluations = t.options.max_plateau_evaluations;
+    return task::climb_goal_agenda(t.task, heuristic, start, t.agenda, po);
+  }
   return task::plan_with_ff_strategy(t.task, heuristic, start, po).result;
 }
 
@@ -146,6 +147,35 @@ void log_trial(std::FILE* log, int trial, const task::SearchResult& search, reas
                trial + 1, task::to_string(search.status), search.statistics.evaluated, r.pick_queries, r.pick_skeletons,
                r.place_queries, r.placements, r.seconds, r.reachability_seconds, r.spatial_seconds,
                r.manipulation_seconds);
+}
+
+// The plan with its split carries merged (split_carries.h), realized again from the start by a validator
+// of its own (the search's records stay as they were); nullopt when nothing merges or a transition of
+// the shorter plan finds no motion.
+std::optional<plan::HybridPlan> shorter_plan(const TrialSetting& t, const HtampContext& ctx, const task::State& start,
+                                             const MotionSettings& ms, const std::vector<task::ActionId>& kept,
+                                             std::vector<std::string>& names, HtampResult& result) {
+  const std::vector<task::ActionId> merged = merge_split_carries(t.geometry, start, kept);
+  if (merged.size() == kept.size()) return std::nullopt;
+  HtampContext fresh{ctx.problem, ctx.geometry, ctx.reasoner, ctx.slots, {}, ctx.transfer_grasp, ctx.lemmas, ctx.log};
+  LazyMotionValidator validator(fresh, t.robot, start, ms);
+  task::State s = start;
+  bool realized = true;
+  for (task::ActionId a : merged) {
+    const task::State to = task::apply(t.task, s, a);
+    if (!validator.check(s, a, to).accepted) {
+      realized = false;
+      break;
+    }
+    s = to;
+  }
+  result.times.motion += validator.stats().rrt_seconds;
+  result.motion_queries += validator.stats().rrt_queries;
+  if (!realized) return std::nullopt;
+  std::vector<std::string> merged_names;
+  std::optional<plan::HybridPlan> plan = replay_hybrid_plan(t.problem, t.task, validator, start, merged, &merged_names);
+  if (plan) names = std::move(merged_names);
+  return plan;
 }
 
 // One trial (0-based): slots sampled with its seed, the search guided by the geometric heuristic with
@@ -182,9 +212,10 @@ TrialEnd run_trial(const TrialSetting& t, int trial, reasoning::Reasoner& reason
   // Replay the plan through the validator's records: the hybrid plan. Without its loops: a Move an arm
   // takes and retreats from at once can only graze (clutter-35 scene 1: such a retreat pushed obj04 12 mm,
   // and the later pick hit it); the states left are the plan's, whose motions the validator recorded.
+  const std::vector<task::ActionId> kept = task::without_loops(t.task, start, search.plan);
   std::vector<std::string> names;
-  std::optional<plan::HybridPlan> plan =
-      replay_hybrid_plan(t.problem, t.task, validator, start, task::without_loops(t.task, start, search.plan), &names);
+  std::optional<plan::HybridPlan> plan = shorter_plan(t, ctx, start, ms, kept, names, result);
+  if (!plan) plan = replay_hybrid_plan(t.problem, t.task, validator, start, kept, &names);
   if (!plan) {
     result.message = "trial " + std::to_string(trial + 1) + ": the plan has a transition without motions";
     return TrialEnd::NoMotions;
@@ -246,7 +277,8 @@ HtampResult solve_htamp(const scene::Problem& problem, const geometry::RobotMode
 
   // Alg. 3's restarts: a trial that failed its search gets a new reasoner, one that found no motions
   // for its plan keeps it.
-  const TrialSetting setting{problem, robot, options, geometry, task, deadline};
+  const std::vector<std::vector<task::FactId>> agenda = task::compute_goal_layers(task);
+  const TrialSetting setting{problem, robot, options, geometry, task, deadline, agenda};
   TrialReasoners reasoners(problem, robot, options, reaches);
   for (int trial = 0; trial < options.max_trials; ++trial) {
     reasoners.prepare();

@@ -179,4 +179,9 @@ PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, cons
   return out;
 }
 
+SearchResult climb_goal_agenda(const Task& task, Heuristic& heuristic, const State& start,
+                               const std::vector<std::vector<FactId>>& agenda, const PlannerOptions& options) {
+  return climb_agenda(task, heuristic, start, agenda, options, nullptr);
+}
+
 }  // namespace htamp::task

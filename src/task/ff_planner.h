@@ -53,4 +53,10 @@ struct PlannerResult {
 
 PlannerResult plan_with_ff_strategy(const Task& task, Heuristic& heuristic, const State& start, const PlannerOptions& options);
 
+// Enforced hill-climbing entry by entry along `agenda` (each entry's goals kept for the entries after it,
+// the last aiming at the task's goal), with the options' deadline, validator and plateau limit; no
+// fall-back: Failed where a climb gets stuck.
+SearchResult climb_goal_agenda(const Task& task, Heuristic& heuristic, const State& start,
+                               const std::vector<std::vector<FactId>>& agenda, const PlannerOptions& options);
+
 }  // namespace htamp::task

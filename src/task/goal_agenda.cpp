@@ -119,4 +119,39 @@ std::vector<std::vector<FactId>> compute_goal_agenda(const Task& task) {
   return agenda;
 }
 
+std::vector<std::vector<FactId>> compute_goal_layers(const Task& task) {
+  const std::vector<FactId>& goals = task.goal;
+  const int n = static_cast<int>(goals.size());
+  if (n < 2 || n > 2000) return {goals};
+  RelaxedPlanningGraph graph(task);
+  const auto& ops = graph.operators();
+  // needs[a][b]: every achiever of goal b has goal a among its preconditions.
+  std::vector<std::vector<char>> needs(n, std::vector<char>(n, 0));
+  for (int b = 0; b < n; ++b) {
+    const auto& achievers = graph.achievers(goals[b]);
+    if (achievers.empty()) continue;
+    for (int a = 0; a < n; ++a)
+      needs[a][b] = a != b && std::all_of(achievers.begin(), achievers.end(), [&](int op) {
+                      return std::find(ops[op].pre.begin(), ops[op].pre.end(), goals[a]) != ops[op].pre.end();
+                    });
+  }
+  // A goal's layer: its longest chain of goals it needs (at most n rounds; a cycle stops at n).
+  std::vector<int> layer(n, 0);
+  for (int round = 0; round < n; ++round) {
+    bool changed = false;
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a < n; ++a)
+        if (needs[a][b] && layer[a] + 1 > layer[b] && layer[a] + 1 < n) {
+          layer[b] = layer[a] + 1;
+          changed = true;
+        }
+    if (!changed) break;
+  }
+  std::vector<std::vector<FactId>> agenda(*std::max_element(layer.begin(), layer.end()) + 1);
+  for (int g = 0; g < n; ++g) agenda[layer[g]].push_back(goals[g]);
+  for (auto& entry : agenda) std::sort(entry.begin(), entry.end());
+  agenda.erase(std::remove_if(agenda.begin(), agenda.end(), [](const auto& e) { return e.empty(); }), agenda.end());
+  return agenda;
+}
+
 }  // namespace htamp::task

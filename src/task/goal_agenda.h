@@ -21,4 +21,10 @@ namespace htamp::task {
 // found (or the goal is too large for the quadratic test).
 std::vector<std::vector<FactId>> compute_goal_agenda(const Task& task);
 
+// Goals by what they need: first every goal no other goal's achievers all require, then the goals whose
+// every achiever requires a goal of an earlier entry (a box stacked on another needs the other in its
+// place), and so on. Climbing the entries in turn, nothing is carried towards a goal before the goals it
+// needs hold (HTAMP's tray: B is not handed over early and parked while A is still to come).
+std::vector<std::vector<FactId>> compute_goal_layers(const Task& task);
+
 }  // namespace htamp::task

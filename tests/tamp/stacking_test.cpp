@@ -13,7 +13,10 @@
 #include "sim/plan_runner.h"
 #include "tamp/geometric_checker.h"
 #include "tamp/htamp_planner.h"
+#include "tamp/split_carries.h"
 #include "tamp/stacking_symbols.h"
+#include "tamp/task_geometry.h"
+#include "task/goal_agenda.h"
 #include "task/checked_heuristic.h"
 #include "task/ff_heuristic.h"
 #include "task/successor.h"
@@ -88,6 +91,66 @@ TEST(Stacking, TrayShelfHeuristicLearnsThatIAndHBlockAAndB) {
   const std::vector<std::string> learned = testing::learned_at_start(p, so).facts;
   EXPECT_NE(std::find(learned.begin(), learned.end(), "(iscrit i q-a-r)"), learned.end());
   EXPECT_NE(std::find(learned.begin(), learned.end(), "(iscrit h q-b-r)"), learned.end());
+}
+
+task::ActionId action_named(const task::Task& t, const std::string& name) {
+  for (task::ActionId x = 0; x < t.num_actions(); ++x)
+    if (t.action_name(x) == name) return x;
+  throw std::runtime_error("no action " + name);
+}
+
+// B on A needs A in the tray (every stack of B has A at its tray slot as a precondition): the goal layers
+// put B's goal after A's, with I and C; the climbs then carry nothing towards B before A is in place.
+TEST(Stacking, TrayShelfGoalLayersPutBOnAAfterTheOthers) {
+  const SymbolicTask t = tray_shelf_task();
+  const std::vector<std::vector<task::FactId>> layers = task::compute_goal_layers(t.task);
+  ASSERT_EQ(layers.size(), 2u);
+  std::vector<std::string> first, second;
+  for (task::FactId f : layers[0]) first.push_back(t.task.fact_name(f));
+  for (task::FactId f : layers[1]) second.push_back(t.task.fact_name(f));
+  EXPECT_EQ(first.size(), 3u) << ::testing::PrintToString(first);
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].rfind("(on-surface b ", 0), 0u) << second[0];
+  // A problem whose goals need nothing of each other keeps one entry.
+  scene::ClutterParams cp;
+  cp.objects = 15;
+  cp.seed = 1;
+  const scene::Problem clutter = scene::generate_clutter(cp).problem;
+  const SymbolicTask c = build_symbolic_task(clutter, arm_reach(clutter, yumi(), reasoning::MotionParams{}), SymbolicOptions{});
+  EXPECT_EQ(task::compute_goal_layers(c.task).size(), 1u);
+}
+
+// An arm may not wait at the hand-over spot for an object that is not there yet (it would stand in the
+// way of the arm bringing it): Move to a configuration applies only where its object stands.
+TEST(Stacking, AnArmMovesOnlyToWhereItsObjectStands) {
+  const SymbolicTask t = tray_shelf_task();
+  const task::State start = task::initial_state(t.task);
+  EXPECT_TRUE(task::is_applicable(t.task, start, action_named(t.task, "(move rarm home-r q-i-r)")));
+  EXPECT_FALSE(task::is_applicable(t.task, start, action_named(t.task, "(move larm home-l q-i-h4-l)")));
+}
+
+// A carry split by a wait (I carried to an away slot and held there while the left arm takes D out of the
+// middle, then on to the middle) becomes one carry after the left arm's actions.
+TEST(Stacking, ASplitCarryIsMerged) {
+  const SymbolicTask t = tray_shelf_task();
+  const TaskGeometry g(t);
+  const task::State start = task::initial_state(t.task);
+  std::vector<task::ActionId> plan;
+  for (const char* n : {"(move rarm home-r q-i-r)", "(pickup rarm i q-i-r p-i)", "(moveholding rarm i q-i-r q-i-a1-r p-i p-i-a1)",
+                        "(move larm home-l q-d-l)", "(pickup larm d q-d-l p-d)", "(moveholding larm d q-d-l q-d-a1-l p-d p-d-a1)",
+                        "(putdown larm d q-d-a1-l home-l p-d-a1)", "(moveholding rarm i q-i-a1-r q-i-h4-r p-i-a1 p-i-h4)",
+                        "(putdown rarm i q-i-h4-r home-r p-i-h4)"})
+    plan.push_back(action_named(t.task, n));
+  const std::vector<task::ActionId> merged = merge_split_carries(g, start, plan);
+  std::vector<std::string> names;
+  for (task::ActionId a : merged) names.push_back(t.task.action_name(a));
+  const std::vector<std::string> expected{"(move rarm home-r q-i-r)", "(pickup rarm i q-i-r p-i)", "(move larm home-l q-d-l)",
+                                          "(pickup larm d q-d-l p-d)", "(moveholding larm d q-d-l q-d-a1-l p-d p-d-a1)",
+                                          "(putdown larm d q-d-a1-l home-l p-d-a1)", "(moveholding rarm i q-i-r q-i-h4-r p-i p-i-h4)",
+                                          "(putdown rarm i q-i-h4-r home-r p-i-h4)"};
+  EXPECT_EQ(names, expected);
+  // Nothing to merge: the plan comes back as it was.
+  EXPECT_EQ(merge_split_carries(g, start, merged), merged);
 }
 
 TEST(Stacking, ClutterGetsNoStackingSymbols) {
