@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <string>
 
 #include "geometry/model_paths.h"
 #include "motion/ompl_logging.h"
@@ -71,28 +72,39 @@ TEST(HtampHeavy, ClutterFifteenSucceedsUnderTheFullPhysicsVerdict) {
   }
 }
 
-// The paper's Fig. 1 tray/shelf scene, seed 7: planned with stacking and hand-overs through the middle
-// (C into shelf 2 first, D out of the middle, A, B and I handed from the right arm to the left, B stacked
-// on A), executed in MuJoCo open loop: every goal literal holds and nothing else is disturbed (the full
-// verdict; results/htamp/tray_shelf has the sweeps over 20 seeds).
-TEST(HtampHeavy, TrayShelfSeedSevenHoldsInPhysics) {
+// A tray/shelf scene at one planner seed, planned with stacking and hand-overs through the middle and
+// executed in MuJoCo open loop: every goal literal holds and nothing else is disturbed (the full
+// verdict), in at most 36 actions, the fewest this encoding allows (C, H and D 4 each; A, B and I 8 each
+// through the middle). results/htamp/tray_shelf has the sweeps over 20 and 10 more seeds.
+void expect_tray_shelf_holds(const std::string& file, uint64_t seed, const char* stacking_arm) {
   motion::quiet_ompl_logging();
   const geometry::RobotModel robot = geometry::RobotModel::from_urdf_file(geometry::default_urdf_path());
-  const scene::Problem p = scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/tray_shelf.yaml");
+  const scene::Problem p = scene::load_problem_file(std::string(HTAMP_SOURCE_DIR) + "/domains/tray_shelf/" + file);
   HtampOptions o;
-  o.seed = 7;
+  o.seed = seed;
   const HtampResult r = solve_htamp(p, robot, o);
   ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
   ASSERT_FALSE(r.plan.empty());
-  EXPECT_EQ(r.plan.back().rfind("(stack larm b ", 0), 0u) << r.plan.back();
+  EXPECT_EQ(r.plan.back().rfind(std::string("(stack ") + stacking_arm + " b ", 0), 0u) << r.plan.back();
+  EXPECT_LE(r.plan.size(), 36u);
   sim::PlanRunner runner(p, sim::RunOptions{});
   const sim::Verdict v = runner.run(r.hybrid, "plan");
-  std::printf("tray/shelf seed 7: %zu actions, planning %.3f s, physics %s\n%s\n", r.plan.size(), r.times.total,
-              v.success() ? "success" : "failure", sim::verdict_to_json(v).c_str());
+  std::printf("%s seed %llu: %zu actions, planning %.3f s, physics %s\n%s\n", file.c_str(),
+              static_cast<unsigned long long>(seed), r.plan.size(), r.times.total, v.success() ? "success" : "failure",
+              sim::verdict_to_json(v).c_str());
   ASSERT_EQ(v.literals.size(), 4u);
   for (const sim::LiteralOutcome& l : v.literals) EXPECT_TRUE(l.holds) << l.literal << ": " << l.reason;
   EXPECT_TRUE(v.damage.empty()) << sim::verdict_to_json(v);
   EXPECT_TRUE(v.success());
+}
+
+// The paper's Fig. 1 (C into shelf 2, D out of the middle, A, B and I handed from the right arm to the
+// left, B stacked on A).
+TEST(HtampHeavy, TrayShelfSeedSevenHoldsInPhysics) { expect_tray_shelf_holds("tray_shelf.yaml", 7, "larm"); }
+
+// Mirrored left-right: the arms swap roles, the right arm stacks.
+TEST(HtampHeavy, MirroredTrayShelfSeedSevenHoldsInPhysics) {
+  expect_tray_shelf_holds("tray_shelf_mirrored.yaml", 7, "rarm");
 }
 
 }  // namespace
