@@ -27,33 +27,37 @@ task::ActionId carry(const TaskGeometry& g, int arm, int object, int from, int t
   return -1;
 }
 
+// Merges the carry at `i` with the same arm's next action if that carries the object on; true if it did.
+bool merge_at(const TaskGeometry& geometry, const task::State& start, std::vector<task::ActionId>& plan, size_t i) {
+  const ActionRef first = geometry.action(plan[i]);
+  if (first.kind != Kind::MoveHolding) return false;
+  for (size_t j = i + 1; j < plan.size(); ++j) {
+    const ActionRef next = geometry.action(plan[j]);
+    if (next.arm != first.arm) continue;
+    // The arm's next action: a carry of the same object on from where the first left it.
+    if (next.kind != Kind::MoveHolding || next.object != first.object || next.from_slot != first.to_slot) return false;
+    if (next.to_slot == first.from_slot) return false;  // there and back: a loop, not a split carry
+    const task::ActionId merged = carry(geometry, first.arm, first.object, first.from_slot, next.to_slot);
+    if (merged < 0) return false;
+    std::vector<task::ActionId> candidate(plan.begin(), plan.begin() + static_cast<long>(i));
+    candidate.insert(candidate.end(), plan.begin() + static_cast<long>(i) + 1, plan.begin() + static_cast<long>(j));
+    candidate.push_back(merged);
+    candidate.insert(candidate.end(), plan.begin() + static_cast<long>(j) + 1, plan.end());
+    if (!applies(geometry.task(), start, candidate)) return false;
+    plan = std::move(candidate);
+    return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<task::ActionId> merge_split_carries(const TaskGeometry& geometry, const task::State& start,
                                                 const std::vector<task::ActionId>& plan) {
   std::vector<task::ActionId> out = plan;
-  for (size_t i = 0; i < out.size(); ++i) {
-    const ActionRef first = geometry.action(out[i]);
-    if (first.kind != Kind::MoveHolding) continue;
-    for (size_t j = i + 1; j < out.size(); ++j) {
-      const ActionRef next = geometry.action(out[j]);
-      if (next.arm != first.arm) continue;
-      // The arm's next action: a carry of the same object on from where the first left it.
-      if (next.kind != Kind::MoveHolding || next.object != first.object || next.from_slot != first.to_slot) break;
-      if (next.to_slot == first.from_slot) break;  // there and back: a loop, not a split carry
-      const task::ActionId merged = carry(geometry, first.arm, first.object, first.from_slot, next.to_slot);
-      if (merged < 0) break;
-      std::vector<task::ActionId> candidate(out.begin(), out.begin() + static_cast<long>(i));
-      candidate.insert(candidate.end(), out.begin() + static_cast<long>(i) + 1, out.begin() + static_cast<long>(j));
-      candidate.push_back(merged);
-      candidate.insert(candidate.end(), out.begin() + static_cast<long>(j) + 1, out.end());
-      if (applies(geometry.task(), start, candidate)) {
-        out = std::move(candidate);
-        --i;  // the merged carry may itself be the first of another split
-      }
-      break;
-    }
-  }
+  // After a merge, position i holds the action that followed the removed carry: look at it again.
+  for (size_t i = 0; i < out.size();)
+    if (!merge_at(geometry, start, out, i)) ++i;
   return out;
 }
 
