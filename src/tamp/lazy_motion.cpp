@@ -97,19 +97,30 @@ std::optional<std::vector<ArmConfig>> LazyMotionValidator::plan_free_uncached(co
                                                                               std::vector<std::string>& blockers,
                                                                               bool& robot_blocked) {
   prepare_scene(r);
-  motion::ArmMotionPlanner planner(scene_.world);
   motion::MotionQuery q;
   q.arm = arm_of(arm);
   q.start = r.world.arm[arm];
   q.goal = goal;
-  q.seed = settings_.seed * 7919 + static_cast<uint64_t>(stats_.rrt_queries);
-  q.iteration_budget = settings_.iteration_budget;
   q.time_budget = settings_.time_budget;
-  ++stats_.rrt_queries;
-  const Stopwatch rrt;
-  const motion::MotionPlan p = planner.plan(q);
-  stats_.rrt_seconds += rrt.seconds();
-  stats_.rrt_iterations += p.stats.iterations;
+  const auto plan = [&](const motion::MotionPlannerOptions& options, unsigned iterations) {
+    motion::ArmMotionPlanner planner(scene_.world, options);
+    q.iteration_budget = iterations;
+    q.seed = settings_.seed * 7919 + static_cast<uint64_t>(stats_.rrt_queries);
+    ++stats_.rrt_queries;
+    const Stopwatch rrt;
+    motion::MotionPlan p = planner.plan(q);
+    stats_.rrt_seconds += rrt.seconds();
+    stats_.rrt_iterations += p.stats.iterations;
+    return p;
+  };
+  const motion::MotionPlannerOptions standard;
+  if (r.held[arm] >= 0 && settings_.held_clearance > standard.clearance) {
+    motion::MotionPlannerOptions roomy = standard;
+    roomy.clearance = settings_.held_clearance;
+    const motion::MotionPlan p = plan(roomy, settings_.iteration_budget / 4);
+    if (p.ok()) return p.path;
+  }
+  const motion::MotionPlan p = plan(standard, settings_.iteration_budget);
   if (p.ok()) return p.path;
   ++stats_.rrt_failures;
   if (ctx_.log)

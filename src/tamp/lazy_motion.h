@@ -32,6 +32,11 @@ struct MotionSettings {
   // rad/s, free motions carrying an object: at the corners of a faster joint-space path the friction grasp
   // lets the part turn in the hand by several degrees (tray/shelf: A and C set down tilted).
   double held_joint_speed = 0.4;
+  // m a carrying arm and its part keep from everything between the endpoints, when such a path exists
+  // (else the planner's own 3 mm): a carry follows its path a few millimetres off in physics (the wrist
+  // lags, the part sways in the grasp), and a carried part that brushes a standing one tips it. That
+  // query gets a quarter of the iteration budget: where no roomy path exists it costs little.
+  double held_clearance = 0.008;
   // Movable objects shrink by this much in the free-motion (RRT-Connect) scene. Less than the reasoning's
   // MotionParams::object_shrink: a free motion that grazes a neighbour slides along it and drags or tips
   // it in physics.

@@ -12,6 +12,7 @@
 #include "../yumi_model.h"
 #include "geometry/ik.h"
 #include "scene/clutter.h"
+#include "scene/collision_scene.h"
 #include "tamp/htamp_planner.h"
 #include "tamp/lazy_motion.h"
 #include "tamp/relaxed_geometric_reasoning.h"
@@ -143,6 +144,68 @@ TEST(LazyMotion, AnObjectsStartSlotIsNeverResampled) {
       ++checked;
     }
   EXPECT_GT(checked, 10);
+}
+
+
+// The plan's knots replayed in a collision world of the problem (a part attached where the gripper
+// closes on it, left where it opens): the least distance (m) from a carrying arm and its part to anything
+// else at the knots of every carry's free motion farther than 0.1 rad (max-norm) from its ends (near an
+// end the lift or the descent goes on in the open). `carries`: how many free carry motions were measured.
+double closest_carry_knot(const scene::Problem& p, const plan::HybridPlan& plan, int& carries) {
+  scene::CollisionScene cs = scene::make_collision_scene(yumi(), p);
+  const auto config = [](const std::vector<double>& row) {
+    geometry::ArmConfig q;
+    for (int k = 0; k < geometry::kArmDof; ++k) q[k] = row.at(k);
+    return q;
+  };
+  for (int a = 0; a < 2; ++a)
+    if (!plan.initial.arm[a].empty()) cs.world.set_arm(geometry::arm_of(a), config(plan.initial.arm[a]));
+  double closest = 1.0;
+  carries = 0;
+  std::string measured_action;
+  for (const plan::PlanStep& st : plan.steps) {
+    if (st.arm == plan::PlanArm::Both) continue;
+    const geometry::Arm arm = st.arm == plan::PlanArm::Left ? geometry::Arm::Left : geometry::Arm::Right;
+    if (st.kind == plan::StepKind::Gripper && !st.object.empty()) {
+      const collision::ObjectId id = cs.id(st.object);
+      if (st.command == plan::GripperCommand::Close) cs.world.attach(id, arm);
+      else if (cs.world.holder(id)) cs.world.detach(id);
+      continue;
+    }
+    if (st.kind != plan::StepKind::Trajectory) continue;
+    // A carry's free motion: the first trajectory of a moveholding action.
+    const bool carry = st.action.rfind("(moveholding", 0) == 0 && st.action != measured_action;
+    if (carry) {
+      measured_action = st.action;
+      ++carries;
+    }
+    const geometry::ArmConfig first = config(st.positions.front()), last = config(st.positions.back());
+    for (const std::vector<double>& row : st.positions) {
+      const geometry::ArmConfig q = config(row);
+      cs.world.set_arm(arm, q);
+      if (carry && (q - first).cwiseAbs().maxCoeff() > 0.1 && (q - last).cwiseAbs().maxCoeff() > 0.1)
+        closest = std::min(closest, cs.world.min_distance(collision::RobotQuery::only_arm(arm), 0.1));
+    }
+  }
+  return closest;
+}
+
+// Clutter-15 scene 1 planned: its blockers' carries keep MotionSettings::held_clearance (8 mm, less a
+// tenth for the discrete checks) from everything else (10.2 mm at the closest knot); planned with the
+// free motions' own 3 mm, one comes closer (5.6 mm).
+TEST(LazyMotion, ACarryKeepsItsPartClearOfStandingObjects) {
+  const ClutterTask s = clutter(true);
+  for (const double held : {0.008, 0.0}) {
+    HtampOptions o;
+    o.rrt.held_clearance = held;
+    const HtampResult r = solve_htamp(s.cs.problem, yumi(), o);
+    ASSERT_EQ(r.status, HtampResult::Status::Solved) << r.message;
+    int carries = 0;
+    const double closest = closest_carry_knot(s.cs.problem, r.hybrid, carries);
+    EXPECT_GE(carries, 2);
+    if (held > 0) EXPECT_GE(closest, 0.9 * held) << carries << " carries";
+    else EXPECT_LT(closest, 0.0072) << carries << " carries";
+  }
 }
 
 }  // namespace
