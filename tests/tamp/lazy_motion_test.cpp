@@ -146,7 +146,6 @@ TEST(LazyMotion, AnObjectsStartSlotIsNeverResampled) {
   EXPECT_GT(checked, 10);
 }
 
-
 // The plan's knots replayed in a collision world of the problem (a part attached where the gripper
 // closes on it, left where it opens): the least distance (m) from a carrying arm and its part to anything
 // else at the knots of every carry's free motion farther than 0.1 rad (max-norm) from its ends (near an
@@ -162,7 +161,7 @@ double closest_carry_knot(const scene::Problem& p, const plan::HybridPlan& plan,
     if (!plan.initial.arm[a].empty()) cs.world.set_arm(geometry::arm_of(a), config(plan.initial.arm[a]));
   double closest = 1.0;
   carries = 0;
-  std::string measured_action;
+  int measured_action = -1;
   for (const plan::PlanStep& st : plan.steps) {
     if (st.arm == plan::PlanArm::Both) continue;
     const geometry::Arm arm = st.arm == plan::PlanArm::Left ? geometry::Arm::Left : geometry::Arm::Right;
@@ -174,9 +173,9 @@ double closest_carry_knot(const scene::Problem& p, const plan::HybridPlan& plan,
     }
     if (st.kind != plan::StepKind::Trajectory) continue;
     // A carry's free motion: the first trajectory of a moveholding action.
-    const bool carry = st.action.rfind("(moveholding", 0) == 0 && st.action != measured_action;
+    const bool carry = st.action.rfind("(moveholding", 0) == 0 && st.action_index != measured_action;
     if (carry) {
-      measured_action = st.action;
+      measured_action = st.action_index;
       ++carries;
     }
     const geometry::ArmConfig first = config(st.positions.front()), last = config(st.positions.back());
