@@ -2,7 +2,7 @@
 # MuJoCo. `htamp sweep experiments/pick_place.yaml --out results/htamp/pick_place`
 name: pick-place
 timeout: 60
-trials: 20
+trials: 40
 planner_seeds: [1]
 execute: true
 groups:

@@ -43,7 +43,7 @@ class TrialReasoners {
   void prepare() {
     if (current_) return;
     reasoning::MotionParams params = options_.motion;
-    if (2 * failed_searches_ >= options_.max_trials)
+    if (failed_searches_ >= options_.fallback_after)
       params.clearance = std::min(params.clearance, options_.fallback_clearance);
     current_ = std::make_unique<reasoning::Reasoner>(problem_, robot_, params,
                                                      trial_seed(options_.seed, 1000 * failed_searches_));
@@ -56,13 +56,14 @@ class TrialReasoners {
   // The current reasoner's trial failed its search: the next trial gets a new one. A search refused at
   // its start state before the reasoner was asked for any place failed on the picks at the objects' own
   // poses, which a new seed changes only through IK restarts: after two of them the trials fall back to
-  // the smaller clearance at once instead of after half of them (clutter-40 spent 10 identical trials there).
+  // the smaller clearance at once instead of after fallback_after of them (clutter-40 spent 10 identical
+  // trials there).
   void search_failed(bool refused_at_start) {
     const bool without_places = current_->stats().place_queries == 0;
     retire();
     ++failed_searches_;
     if (refused_at_start && without_places && ++start_failures_ >= 2)
-      failed_searches_ = std::max(failed_searches_, (options_.max_trials + 1) / 2);
+      failed_searches_ = std::max(failed_searches_, options_.fallback_after);
   }
 
   // Retires the current reasoner and writes the totals of all into `result`.
@@ -143,10 +144,10 @@ void add_trial_statistics(const task::SearchStatistics& search, const CheckerSta
 void log_trial(std::FILE* log, int trial, const task::SearchResult& search, reasoning::Reasoner& reasoner) {
   if (!log) return;
   const reasoning::ReasonerStats& r = reasoner.stats();
-  std::fprintf(log, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f\n",
+  std::fprintf(log, "trial %d: search %s after %ld evaluations; reasoner picks %ld (skeletons %ld), places %ld, placements %ld; %.3f s = %.3f + %.3f + %.3f; clearance %.1f mm\n",
                trial + 1, task::to_string(search.status), search.statistics.evaluated, r.pick_queries, r.pick_skeletons,
                r.place_queries, r.placements, r.seconds, r.reachability_seconds, r.spatial_seconds,
-               r.manipulation_seconds);
+               r.manipulation_seconds, 1000 * reasoner.params().clearance);
 }
 
 // The plan with its split carries merged (split_carries.h), realized again from the start by a validator

@@ -23,8 +23,9 @@ struct HtampOptions {
   double timeout = 60;          // s for everything (0: none)
   // Restarts with resampled geometry (Alg. 3's Max; the paper uses 5). A hill-climbing trial whose sampled
   // geometry is a dead end ends within a second or two here, so more restarts cost little: at N = 20-25,
-  // 20 solved 5 of 9 clutter runs that timed out with 5 (the last trial is the complete best-first search).
-  int max_trials = 20;
+  // 20 solved 5 of 9 clutter runs that timed out with 5 (the last trial is the complete best-first search),
+  // and 40 solved 6 of the 9 failures of 120 unseen clutter runs with 20 (docs/tamp.md).
+  int max_trials = 40;
   // State updates per heuristic evaluation (Alg. 2's Max); a state still rejected after them counts as
   // a dead end. At least 4 per movable object: in clutter each learned isCrit fact is one update, and a
   // crowded table needs many before a relaxed plan passes (clutter-30 needed more than 20 in the start
@@ -33,9 +34,11 @@ struct HtampOptions {
   int max_updates_per_object = 4;
   int away_slots = 2;           // places per object to put it out of the way
   long max_plateau_evaluations = 400;  // a trial's hill-climbing gives up on larger plateaus
-  // When half the trials have failed their search, the next reasoners keep the hand only
-  // fallback_clearance (m) from neighbours instead of motion.clearance: the preferred clearance can close
-  // the only gap a grasp has (the scene's witness needs none), and a plan that grazes beats no plan.
+  // After fallback_after failed searches, the next reasoners keep the hand only fallback_clearance (m)
+  // from neighbours instead of motion.clearance: the preferred clearance can close the only gap a grasp
+  // has (the scene's witness needs none), and a plan that grazes beats no plan. A count, not a share of
+  // max_trials: more restarts add trials at the fallback clearance, where the hard scenes are solved.
+  int fallback_after = 10;
   double fallback_clearance = 0.0;
   std::string domain_file;      // default: domains/tabletop/htamp-domain.pddl
   reasoning::MotionParams motion;

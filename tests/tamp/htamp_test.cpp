@@ -132,5 +132,40 @@ TEST(Htamp, UnreachableGoalIsNoPlan) {
   EXPECT_EQ(r.status, HtampResult::Status::NoPlan);
 }
 
+// The fallback clearance comes after a count of failed searches, not a share of the trials: more restarts
+// add trials at the fallback clearance. The unreachable goal fails every trial's search.
+TEST(Htamp, FallbackClearanceAfterACountOfFailedSearches) {
+  script::PickPlaceScene s = script::make_pick_place_scene(1);
+  scene::Region& goal = s.problem.regions.front();
+  goal.pose.translation().x() = 0.74;
+  goal.pose.translation().y() = 0.45;
+  goal.size = Eigen::Vector2d(0.04, 0.04);
+  HtampOptions o;
+  o.max_trials = 6;
+  o.timeout = 20;
+  o.fallback_after = 1;
+  char* text = nullptr;
+  size_t size = 0;
+  o.log = open_memstream(&text, &size);
+  ASSERT_NE(o.log, nullptr);
+  const HtampResult r = solve_htamp(s.problem, yumi(), o);
+  std::fclose(o.log);
+  const std::string log(text, size);
+  std::free(text);
+  EXPECT_EQ(r.status, HtampResult::Status::NoPlan);
+  EXPECT_NE(log.find("trial 1: "), std::string::npos);
+  auto clearance_of = [&](int trial) {
+    const size_t at = log.find("trial " + std::to_string(trial) + ": ");
+    if (at == std::string::npos) return std::string("missing");
+    const size_t end = log.find('\n', at);
+    const std::string line = log.substr(at, end - at);
+    const size_t c = line.find("clearance ");
+    return c == std::string::npos ? std::string("none") : line.substr(c + 10);
+  };
+  EXPECT_EQ(clearance_of(1), "4.0 mm");
+  EXPECT_EQ(clearance_of(2), "0.0 mm");
+  EXPECT_EQ(clearance_of(6), "0.0 mm");
+}
+
 }  // namespace
 }  // namespace htamp::tamp
