@@ -118,13 +118,18 @@ TEST(Htamp, HeuristicLearnsThatTheRingBlocksTheTarget) {
   EXPECT_GT(checker.stats().iscrit, 0);
 }
 
-TEST(Htamp, UnreachableGoalIsNoPlan) {
+// Pick-place scene 1 with its goal region moved out of both arms' reach: the reasoning finds no placement.
+script::PickPlaceScene unreachable_goal_scene() {
   script::PickPlaceScene s = script::make_pick_place_scene(1);
-  // The goal region moved out of both arms' reach: the reasoning finds no placement.
   scene::Region& goal = s.problem.regions.front();
   goal.pose.translation().x() = 0.74;
   goal.pose.translation().y() = 0.45;
   goal.size = Eigen::Vector2d(0.04, 0.04);
+  return s;
+}
+
+TEST(Htamp, UnreachableGoalIsNoPlan) {
+  const script::PickPlaceScene s = unreachable_goal_scene();
   HtampOptions o;
   o.max_trials = 2;
   o.timeout = 20;
@@ -135,11 +140,7 @@ TEST(Htamp, UnreachableGoalIsNoPlan) {
 // The fallback clearance comes after a count of failed searches, not a share of the trials: more restarts
 // add trials at the fallback clearance. The unreachable goal fails every trial's search.
 TEST(Htamp, FallbackClearanceAfterACountOfFailedSearches) {
-  script::PickPlaceScene s = script::make_pick_place_scene(1);
-  scene::Region& goal = s.problem.regions.front();
-  goal.pose.translation().x() = 0.74;
-  goal.pose.translation().y() = 0.45;
-  goal.size = Eigen::Vector2d(0.04, 0.04);
+  const script::PickPlaceScene s = unreachable_goal_scene();
   HtampOptions o;
   o.max_trials = 6;
   o.timeout = 20;
