@@ -3,7 +3,7 @@
 # with the same seed must give the same plan (scene 1 is listed twice for that).
 name: ci
 timeout: 60
-trials: 40
+trials: 200
 planner_seeds: [1]
 execute: true
 groups:

@@ -5,7 +5,7 @@
 # `htamp sweep experiments/clutter.yaml --out results/htamp/clutter`
 name: clutter
 timeout: 60
-trials: 40
+trials: 200
 planner_seeds: [1, 2]
 execute: true
 groups:

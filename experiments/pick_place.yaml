@@ -2,7 +2,7 @@
 # MuJoCo. `htamp sweep experiments/pick_place.yaml --out results/htamp/pick_place`
 name: pick-place
 timeout: 60
-trials: 40
+trials: 200
 planner_seeds: [1]
 execute: true
 groups:

@@ -6,7 +6,7 @@
 # `htamp sweep experiments/tray_shelf.yaml --out results/htamp/tray_shelf`
 name: tray-shelf
 timeout: 60
-trials: 40
+trials: 200
 planner_seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20]
 execute: true
 monitor: true     # each plan also runs with execution monitoring; the success rates stay open-loop

@@ -152,7 +152,7 @@ void register_tamp_commands(CLI::App& app, CommandContext& ctx) {
       ->transform(unsigned_decimal());
   cmd->add_option("--timeout,-t", args->settings.timeout, "seconds for planning (default 60; 0: none)")
       ->check(seconds());
-  cmd->add_option("--trials", args->settings.trials, "htamp: restarts with resampled geometry (default 40)")
+  cmd->add_option("--trials", args->settings.trials, "htamp: restarts with resampled geometry (default 200)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--propagations", args->settings.propagations, "ap2: budget in propagation steps (default 6000)")
       ->check(CLI::PositiveNumber);

@@ -24,8 +24,9 @@ struct HtampOptions {
   // Restarts with resampled geometry (Alg. 3's Max; the paper uses 5). A hill-climbing trial whose sampled
   // geometry is a dead end ends within a second or two here, so more restarts cost little: at N = 20-25,
   // 20 solved 5 of 9 clutter runs that timed out with 5 (the last trial is the complete best-first search),
-  // and 40 solved 6 of the 9 failures of 120 unseen clutter runs with 20 (docs/tamp.md).
-  int max_trials = 40;
+  // 40 solved 6 of the 9 failures of 120 unseen clutter runs with 20, and runs that need more plan in
+  // trials 52-164 (docs/tamp.md): on the hardest scenes the restarts go on until the time limit.
+  int max_trials = 200;
   // State updates per heuristic evaluation (Alg. 2's Max); a state still rejected after them counts as
   // a dead end. At least 4 per movable object: in clutter each learned isCrit fact is one update, and a
   // crowded table needs many before a relaxed plan passes (clutter-30 needed more than 20 in the start

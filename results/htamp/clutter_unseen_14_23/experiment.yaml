@@ -1,7 +1,7 @@
 # Clutter scenes no config of the repository uses: scene seeds 14-23 (the benchmark uses 1-10) for every N.
 name: clutter-unseen-14-23
 timeout: 60
-trials: 40
+trials: 200
 planner_seeds: [1, 2]
 execute: true
 groups:
