@@ -15,6 +15,7 @@
 #include "scene/problem.h"
 #include "plan/plan.h"
 #include "sim/verdict.h"
+#include "tamp/htamp_planner.h"
 
 namespace htamp::baselines {
 
@@ -55,7 +56,7 @@ const char* status_name(PlannerOutcome::Status s);  // "solved" / "no-plan" / "t
 struct PlannerSettings {
   uint64_t seed = 1;
   double timeout = 60;       // s (HTAMP's limit; a safety valve for the budget-driven baselines); 0: none
-  int trials = 200;          // HTAMP's and Ap1's restarts (tamp::HtampOptions::max_trials, Ap1Options::restarts)
+  int trials = tamp::HtampOptions{}.max_trials;  // HTAMP's and Ap1's restarts (Ap1Options::restarts)
   long propagations = 6000;  // Ap2's budget
   double clearance = reasoning::MotionParams{}.clearance;  // m, HTAMP: the hand's clearance on straight motions
   std::FILE* log = nullptr;  // HTAMP: where its trials narrate (tamp::HtampOptions::log); null: silent

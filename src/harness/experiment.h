@@ -53,7 +53,7 @@ struct Experiment {
   long memory_limit_mb = 4096;         // address space per run process, MB
   Media media = Media::None;           // which runs get a contact sheet in media/
   bool media_video = false;            // ... and an MP4
-  int trials = 200;                    // HTAMP restarts per run (tamp::HtampOptions::max_trials)
+  int trials = 200;                    // HTAMP restarts per run (tamp::HtampOptions::max_trials's default)
   std::vector<uint64_t> planner_seeds{1};
   std::vector<std::string> planners{"htamp"};  // every run is planned by each (baselines/planner.h names)
   bool execute = true;

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "harness/experiment.h"
+#include "tamp/htamp_planner.h"
 
 namespace htamp::harness {
 namespace {
@@ -57,6 +58,7 @@ TEST(Experiment, DefaultsAndSingleSeed) {
   EXPECT_TRUE(e.execute);
   EXPECT_FALSE(e.monitor);
   EXPECT_DOUBLE_EQ(e.timeout, 60);
+  EXPECT_EQ(e.trials, tamp::HtampOptions{}.max_trials);  // a config without `trials` plans as `htamp solve`
 }
 
 TEST(Experiment, MonitorIsABooleanThatChangesTheConfig) {
